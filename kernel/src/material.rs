@@ -48,6 +48,7 @@ pub enum MaterialError {
 }
 
 /// Returns `Err(MaterialError::NonFinite)` unless every value is finite.
+#[inline]
 pub fn check_finite(material: &'static str, values: &[f64]) -> Result<(), MaterialError> {
     match values.iter().find(|v| !v.is_finite()) {
         Some(&value) => Err(MaterialError::NonFinite { material, value }),

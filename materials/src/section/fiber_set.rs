@@ -15,7 +15,9 @@ pub(crate) struct FiberSet {
 }
 
 /// Maps a fiber (with the centroid) to its strain-displacement row `a`: `eps = a . d`.
-pub(crate) type Arm<const N: usize> = fn(&Fiber, f64, f64) -> [f64; N];
+/// Generic (not a function pointer) so that the fiber loop inlines it.
+pub(crate) trait Arm<const N: usize>: Fn(&Fiber, f64, f64) -> [f64; N] + Copy {}
+impl<const N: usize, F: Fn(&Fiber, f64, f64) -> [f64; N] + Copy> Arm<N> for F {}
 
 impl FiberSet {
     /// Checks that there is at least one fiber and computes the area centroid.
@@ -39,28 +41,39 @@ impl FiberSet {
     }
 
     /// Sets every fiber's trial strain `a . d` and accumulates the resultants `sum(sig A a)`
-    /// and the tangent `sum(E A a a^T)`. Allocates nothing.
+    /// and the tangent `sum(E A a a^T)`, in one pass over the fibers. Allocates nothing.
     pub(crate) fn set_trial<const N: usize>(
         &mut self,
-        arm: Arm<N>,
+        arm: impl Arm<N>,
         d: &[f64; N],
         res: &mut [f64; N],
         k: &mut [[f64; N]; N],
     ) -> Result<(), MaterialError> {
         let (yb, zb) = (self.y_bar, self.z_bar);
+        // local sums (kept in registers across the material calls)
+        let (mut r, mut kk) = ([0.0; N], [[0.0; N]; N]);
         for f in &mut self.fibers {
             let a = arm(f, yb, zb);
             let eps = (0..N).map(|i| a[i] * d[i]).sum();
             f.material.set_trial(eps, 0.0)?;
+            accumulate(
+                &a,
+                f.area,
+                f.material.stress(),
+                f.material.tangent(),
+                &mut r,
+                &mut kk,
+            );
         }
-        self.sum(arm, false, res, k);
+        symmetrize(&mut kk);
+        (*res, *k) = (r, kk);
         Ok(())
     }
 
     /// Resultants and tangent (or, with `initial`, the initial tangent) of the current states.
     pub(crate) fn sum<const N: usize>(
         &self,
-        arm: Arm<N>,
+        arm: impl Arm<N>,
         initial: bool,
         res: &mut [f64; N],
         k: &mut [[f64; N]; N],
@@ -75,14 +88,9 @@ impl FiberSet {
             } else {
                 (m.stress(), m.tangent())
             };
-            let (sa, ea) = (s * f.area, e * f.area);
-            for i in 0..N {
-                res[i] += sa * a[i];
-                for j in 0..N {
-                    k[i][j] += ea * a[i] * a[j];
-                }
-            }
+            accumulate(&a, f.area, s, e, res, k);
         }
+        symmetrize(k);
     }
 
     /// Commits every fiber.
@@ -109,5 +117,35 @@ impl FiberSet {
             .iter()
             .min_by(|a, b| d2(a).total_cmp(&d2(b)))
             .map(|f| vec![f.material.stress(), f.material.strain()])
+    }
+}
+
+/// Adds one fiber's `sig A a` to `res` and `E A a a^T` to the upper triangle of `k`.
+#[inline(always)]
+fn accumulate<const N: usize>(
+    a: &[f64; N],
+    area: f64,
+    stress: f64,
+    tangent: f64,
+    res: &mut [f64; N],
+    k: &mut [[f64; N]; N],
+) {
+    let (sa, ea) = (stress * area, tangent * area);
+    for (i, (ri, ki)) in res.iter_mut().zip(k.iter_mut()).enumerate() {
+        *ri += sa * a[i];
+        let eai = ea * a[i];
+        for (kij, aj) in ki.iter_mut().zip(a).skip(i) {
+            *kij += eai * aj;
+        }
+    }
+}
+
+/// Copies the upper triangle of `k` into the lower one.
+#[allow(clippy::needless_range_loop)] // k[i][j] = k[j][i] reads one row while writing another
+fn symmetrize<const N: usize>(k: &mut [[f64; N]; N]) {
+    for i in 1..N {
+        for j in 0..i {
+            k[i][j] = k[j][i];
+        }
     }
 }

@@ -18,6 +18,12 @@ struct State {
     eps: f64,
     sig: f64,
     tangent: f64,
+    /// Reloading slope from `ecmin` (Eq. 2.35 of the EERC report), cached with `ecmin`.
+    er: f64,
+    /// Zero-stress strain of the reloading line, cached with `ecmin`.
+    ept: f64,
+    /// Envelope stress at `ecmin`, cached with it.
+    sigmm: f64,
 }
 
 /// Concrete with the Kent-Scott-Park compressive envelope, the Yassin (1994) damage-modulus
@@ -38,6 +44,10 @@ pub struct Concrete02 {
     rat: f64,
     ft: f64,
     ets: f64,
+    /// Initial slope `2 fpc / epsc0`.
+    ec0: f64,
+    /// Strain of point R of the reloading rule (EERC report Eq. 2.31).
+    epsr: f64,
     trial: State,
     committed: State,
 }
@@ -95,8 +105,8 @@ impl Concrete02 {
         )?;
         let ft = non_negative(NAME, "ft", ft)?;
         let ets = positive(NAME, "Ets", ets)?;
-        let virgin = State::virgin(2.0 * fc / epsc0);
-        Ok(Self {
+        let ec0 = 2.0 * fc / epsc0;
+        let mut m = Self {
             fc,
             epsc0,
             fcu,
@@ -104,18 +114,27 @@ impl Concrete02 {
             rat,
             ft,
             ets,
-            trial: virgin,
-            committed: virgin,
-        })
+            ec0,
+            epsr: (fcu - rat * ec0 * epscu) / (ec0 * (1.0 - rat)),
+            trial: State::virgin(ec0),
+            committed: State::virgin(ec0),
+        };
+        m.revert_to_start();
+        Ok(m)
     }
 
-    fn ec0(&self) -> f64 {
-        2.0 * self.fc / self.epsc0
+    /// Reloading slope and its zero-stress strain from the point `ecmin` of the compressive
+    /// envelope (EERC report Eq. 2.31-2.36), which change only when `ecmin` does.
+    fn reloading(&self, state: &mut State) {
+        let sigmr = self.ec0 * self.epsr;
+        let (sigmm, _) = self.compression_envelope(state.ecmin);
+        let er = (sigmm - sigmr) / (state.ecmin - self.epsr);
+        (state.sigmm, state.er, state.ept) = (sigmm, er, state.ecmin - sigmm / er);
     }
 
     /// Tensile envelope (positive strain measured from the zero-stress point).
     fn tension_envelope(&self, eps: f64) -> (f64, f64) {
-        let ec0 = self.ec0();
+        let ec0 = self.ec0;
         let eps0 = self.ft / ec0;
         let epsu = self.ft * (1.0 / self.ets + 1.0 / ec0);
         if eps <= eps0 {
@@ -131,7 +150,7 @@ impl Concrete02 {
     fn compression_envelope(&self, eps: f64) -> (f64, f64) {
         let ratio = eps / self.epsc0;
         if eps >= self.epsc0 {
-            (self.fc * ratio * (2.0 - ratio), self.ec0() * (1.0 - ratio))
+            (self.fc * ratio * (2.0 - ratio), self.ec0 * (1.0 - ratio))
         } else if eps > self.epscu {
             let k = (self.fcu - self.fc) / (self.epscu - self.epsc0);
             (
@@ -151,19 +170,14 @@ impl Concrete02 {
             return t;
         }
         t.eps = eps;
-        let ec0 = self.ec0();
+        let ec0 = self.ec0;
         if eps < t.ecmin {
             (t.sig, t.tangent) = self.compression_envelope(eps);
             t.ecmin = eps;
+            self.reloading(&mut t);
             return t;
         }
-        // Point R of the reloading slope (EERC report Eq. 2.31-2.32).
-        let epsr = (self.fcu - self.rat * ec0 * self.epscu) / (ec0 * (1.0 - self.rat));
-        let sigmr = ec0 * epsr;
-        let (sigmm, _) = self.compression_envelope(t.ecmin);
-        // Reloading slope and its zero-stress strain (Eq. 2.35-2.36).
-        let er = (sigmm - sigmr) / (t.ecmin - epsr);
-        let ept = t.ecmin - sigmm / er;
+        let (sigmm, er, ept) = (t.sigmm, t.er, t.ept);
         if eps <= ept {
             let sigmin = sigmm + er * (eps - t.ecmin);
             let sigmax = er * 0.5 * (eps - ept);
@@ -200,6 +214,9 @@ impl State {
             eps: 0.0,
             sig: 0.0,
             tangent: ec0,
+            er: ec0,
+            ept: 0.0,
+            sigmm: 0.0,
         }
     }
 }
@@ -223,7 +240,7 @@ impl UniaxialMaterial for Concrete02 {
         self.trial.tangent
     }
     fn initial_tangent(&self) -> f64 {
-        self.ec0()
+        self.ec0
     }
     fn commit(&mut self) {
         self.committed = self.trial;
@@ -232,7 +249,9 @@ impl UniaxialMaterial for Concrete02 {
         self.trial = self.committed;
     }
     fn revert_to_start(&mut self) {
-        self.committed = State::virgin(self.ec0());
-        self.trial = self.committed;
+        let mut virgin = State::virgin(self.ec0);
+        self.reloading(&mut virgin);
+        self.committed = virgin;
+        self.trial = virgin;
     }
 }

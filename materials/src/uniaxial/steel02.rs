@@ -34,6 +34,10 @@ struct State {
     eps: f64,
     sig: f64,
     tangent: f64,
+    /// Curvature parameter `R` of the current branch (changes only at a reversal).
+    r: f64,
+    /// `|x|` below which `1 + |x|^R` rounds to exactly 1 on the current branch.
+    x_linear: f64,
 }
 
 /// Giuffre-Menegotto-Pinto steel with Filippou isotropic hardening, OpenSees
@@ -131,6 +135,7 @@ impl Steel02 {
         let epsy = self.fy / self.e0;
         let esh = self.b * self.e0;
         let deps = eps - c.eps;
+        let mut changed = false;
         if t.branch == Branch::Virgin {
             if deps.abs() < 10.0 * f64::EPSILON {
                 t.tangent = self.e0;
@@ -144,12 +149,14 @@ impl Steel02 {
             } else {
                 (Branch::Up, epsy, self.fy)
             };
+            changed = true;
             t.branch = branch;
             t.eps0 = e0;
             t.sig0 = s0;
             t.eps_pl = e0;
         }
         if t.branch == Branch::Down && deps > 0.0 {
+            changed = true;
             t.branch = Branch::Up;
             t.eps_r = c.eps;
             t.sig_r = c.sig;
@@ -161,6 +168,7 @@ impl Steel02 {
             t.sig0 = self.fy * shift + esh * (t.eps0 - epsy * shift);
             t.eps_pl = t.eps_max;
         } else if t.branch == Branch::Up && deps < 0.0 {
+            changed = true;
             t.branch = Branch::Down;
             t.eps_r = c.eps;
             t.sig_r = c.sig;
@@ -172,13 +180,28 @@ impl Steel02 {
             t.sig0 = -self.fy * shift + esh * (t.eps0 + epsy * shift);
             t.eps_pl = t.eps_min;
         }
-        let xi = ((t.eps_pl - t.eps0) / epsy).abs();
-        let r = self.r0 * (1.0 - (self.c_r1 * xi) / (self.c_r2 + xi));
+        if changed {
+            let xi = ((t.eps_pl - t.eps0) / epsy).abs();
+            t.r = self.r0 * (1.0 - (self.c_r1 * xi) / (self.c_r2 + xi));
+            // |x|^R < e^-37 < 2^-53 there, so 1 + |x|^R == 1 exactly
+            t.x_linear = (-37.0 / t.r).exp();
+        }
         let x = (eps - t.eps_r) / (t.eps0 - t.eps_r);
-        let dum1 = 1.0 + x.abs().powf(r);
-        // 1 + |x|^R rounds to exactly 1 on the elastic part of a branch: skip the second pow
+        // On the elastic part of a branch 1 + |x|^R rounds to exactly 1: skip both pows
         // (same result, bit for bit)
-        let dum2 = if dum1 == 1.0 { 1.0 } else { dum1.powf(1.0 / r) };
+        let (dum1, dum2) = if x.abs() < t.x_linear {
+            (1.0, 1.0)
+        } else {
+            let dum1 = 1.0 + x.abs().powf(t.r);
+            (
+                dum1,
+                if dum1 == 1.0 {
+                    1.0
+                } else {
+                    dum1.powf(1.0 / t.r)
+                },
+            )
+        };
         let star = self.b * x + (1.0 - self.b) * x / dum2;
         t.sig = star * (t.sig0 - t.sig_r) + t.sig_r;
         let e_star = self.b + (1.0 - self.b) / (dum1 * dum2);
@@ -201,6 +224,8 @@ impl State {
             eps: 0.0,
             sig: 0.0,
             tangent: e0,
+            r: 0.0,
+            x_linear: 0.0,
         }
     }
 }
