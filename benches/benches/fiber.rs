@@ -11,6 +11,10 @@ use seisfe_validation::cases::{frame9, frame9_fiber};
 use std::hint::black_box;
 use std::time::Duration;
 
+/// Element state determination on the calling thread only, and in parallel (rayon, all
+/// cores: `Analysis::set_parallel_threshold`).
+const THREADING: [(&str, usize); 2] = [("1_thread", usize::MAX), ("parallel", 0)];
+
 fn wall_cyclic(c: &mut Criterion) {
     let Ok(sec) = fiber_wall::section() else {
         eprintln!("fiber_cyclic reference missing: benchmark skipped");
@@ -19,12 +23,14 @@ fn wall_cyclic(c: &mut Criterion) {
     let (domain, top) = fiber_wall::build(Variant::Force, &sec).expect("wall");
     let mut g = c.benchmark_group("fiber_cyclic");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
-    g.bench_function("force_6048_steps", |b| {
-        b.iter(|| {
-            let mut d = domain.clone();
-            fiber_wall::run_cyclic(&mut d, top, usize::MAX, false).unwrap()
-        })
-    });
+    for (name, threshold) in THREADING {
+        g.bench_function(format!("force_6048_steps_{name}"), |b| {
+            b.iter(|| {
+                let mut d = domain.clone();
+                fiber_wall::run_cyclic(&mut d, top, usize::MAX, false, Some(threshold)).unwrap()
+            })
+        });
+    }
     g.finish();
 }
 
@@ -35,14 +41,17 @@ fn frame_fiber(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("frame9_fiber");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
-    g.bench_function("fiber_sf1_2000_steps", |b| {
-        b.iter(|| {
-            let mut d = prepared.domain.clone();
-            let mut an = frame9::transient(108).unwrap();
-            an.analyze(&mut d, prepared.steps, prepared.dt, &mut [])
-                .unwrap()
-        })
-    });
+    for (name, threshold) in THREADING {
+        g.bench_function(format!("fiber_sf1_2000_steps_{name}"), |b| {
+            b.iter(|| {
+                let mut d = prepared.domain.clone();
+                let mut an = frame9::transient(108).unwrap();
+                an.set_parallel_threshold(threshold);
+                an.analyze(&mut d, prepared.steps, prepared.dt, &mut [])
+                    .unwrap()
+            })
+        });
+    }
     g.finish();
 }
 

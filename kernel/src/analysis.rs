@@ -91,6 +91,7 @@ pub struct Analysis {
     residual: Vec<f64>,
     factored: Option<(f64, bool)>,
     target_time: f64,
+    parallel_threshold: Option<usize>,
 }
 
 /// A static analysis (LoadControl, DisplacementControl).
@@ -239,6 +240,17 @@ impl Analysis {
             residual: Vec::new(),
             factored: None,
             target_time: 0.0,
+            parallel_threshold: None,
+        }
+    }
+
+    /// Element state determination runs in parallel (rayon) when the elements' total
+    /// [`crate::Element::state_cost`] reaches `threshold` (default 64); `usize::MAX` keeps
+    /// it on the calling thread, 0 always parallel. Results do not depend on it.
+    pub fn set_parallel_threshold(&mut self, threshold: usize) {
+        self.parallel_threshold = Some(threshold);
+        if let Some(asm) = &mut self.asm {
+            asm.set_parallel_threshold(threshold);
         }
     }
 
@@ -263,7 +275,10 @@ impl Analysis {
         {
             return Ok(());
         }
-        let asm = Assembler::new(domain, self.setup.numberer)?;
+        let mut asm = Assembler::new(domain, self.setup.numberer)?;
+        if let Some(threshold) = self.parallel_threshold {
+            asm.set_parallel_threshold(threshold);
+        }
         self.setup
             .solver
             .analyze(&asm.pattern)

@@ -85,7 +85,9 @@ pub struct Assembler {
     product_out: Vec<f64>,
     /// Prescribed displacement, velocity, acceleration of each single-point constraint.
     prescribed: [Vec<f64>; 3],
-    parallel_min_elements: usize,
+    /// Sum of the elements' [`Element::state_cost`].
+    state_cost: usize,
+    parallel_threshold: usize,
     version: u64,
 }
 
@@ -176,7 +178,8 @@ impl Assembler {
             product_in: vec![0.0; ndofs],
             product_out: vec![0.0; ndofs],
             prescribed: std::array::from_fn(|_| vec![0.0; domain.sps.len()]),
-            parallel_min_elements: 64,
+            state_cost: domain.elements.iter().map(|e| e.state_cost()).sum(),
+            parallel_threshold: 64,
             version: domain.version(),
             dofs,
         })
@@ -230,9 +233,12 @@ impl Assembler {
         self.version
     }
 
-    /// Elements are updated in parallel when the model has at least this many (default 64).
-    pub fn set_parallel_threshold(&mut self, min_elements: usize) {
-        self.parallel_min_elements = min_elements;
+    /// Elements are updated in parallel when their total [`Element::state_cost`] reaches
+    /// `threshold` (default 64: 64 elastic elements, or a few fiber elements), and their
+    /// matrices are formed in parallel when there are at least `threshold` elements.
+    /// `usize::MAX` keeps everything on the calling thread.
+    pub fn set_parallel_threshold(&mut self, threshold: usize) {
+        self.parallel_threshold = threshold;
     }
 
     /// Node DOF trial displacements (after [`Assembler::set_trial`]).
@@ -309,7 +315,7 @@ impl Assembler {
             Ok(())
         };
         let indexed = |(k, pair)| run(pair).map_err(|source| (k, source));
-        let result = if domain.elements.len() >= self.parallel_min_elements {
+        let result = if self.state_cost >= self.parallel_threshold {
             domain
                 .elements
                 .par_iter_mut()
@@ -430,7 +436,7 @@ impl Assembler {
                 add_scaled(&mut w.local, m, cm + cc * rayleigh.alpha_m);
             }
         };
-        if domain.elements.len() >= self.parallel_min_elements {
+        if domain.elements.len() >= self.parallel_threshold {
             domain
                 .elements
                 .par_iter()

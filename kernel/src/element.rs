@@ -62,6 +62,12 @@ pub trait Element: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn num_dof(&self) -> usize {
         self.nodes().len() * self.ndf()
     }
+    /// Relative cost of one [`Element::update`], in units of an elastic element's (about a
+    /// microsecond; a fiber element counts one unit per ten fiber updates). The assembler
+    /// updates the elements in parallel when their total cost reaches its threshold.
+    fn state_cost(&self) -> usize {
+        1
+    }
     /// State determination at the trial state.
     fn update(&mut self, trial: &ElementTrial<'_>) -> Result<(), ElementError>;
     /// Resisting force at the trial state (global coordinates).

@@ -1,5 +1,5 @@
-//! Shared by the beam-column tests: assembly of a straight cantilever, finite-difference
-//! tangents, and the RC wall of the OpenSees reference case `fiber_cyclic`.
+//! Shared by the beam-column tests: assembly of a straight cantilever and finite-difference
+//! tangents (the RC wall of `fiber_cyclic` is tested in validation/tests/fiber_cyclic.rs).
 #![allow(dead_code)]
 
 use faer::linalg::solvers::DenseSolveCore;
@@ -98,5 +98,3 @@ pub fn tip_flexibility(elements: &[&dyn Element], ndf: usize) -> Mat<f64> {
     let inv = kff.partial_piv_lu().inverse();
     Mat::<f64>::from_fn(ndf, ndf, |i, j| inv[(nf - ndf + i, nf - ndf + j)])
 }
-
-pub mod wall;

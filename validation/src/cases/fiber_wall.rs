@@ -269,14 +269,19 @@ pub struct Run {
 }
 
 /// Runs the first `max_steps` steps of the cyclic protocol on a built wall ([`build`]);
-/// `record` false skips the per-step reaction recording (for benchmarks).
+/// `record` false skips the per-step reaction recording (for benchmarks);
+/// `parallel_threshold` is passed to [`Analysis::set_parallel_threshold`] (`None`: default).
 pub fn run_cyclic(
     d: &mut Domain,
     top: NodeTag,
     max_steps: usize,
     record: bool,
+    parallel_threshold: Option<usize>,
 ) -> Result<Run, ValidationError> {
     let mut an = Analysis::new(setup(Box::new(DisplacementControl::new(top, 0, DU_MAX)?))?);
+    if let Some(threshold) = parallel_threshold {
+        an.set_parallel_threshold(threshold);
+    }
     let mut out = Run::default();
     let t0 = Instant::now();
     let mut done = 0;
@@ -308,7 +313,7 @@ pub fn run(
     max_steps: usize,
 ) -> Result<Run, ValidationError> {
     let (mut d, top) = build(variant, sec)?;
-    run_cyclic(&mut d, top, max_steps, true)
+    run_cyclic(&mut d, top, max_steps, true, None)
 }
 
 /// Comparison of a run with the reference over their common steps.
