@@ -89,8 +89,34 @@ impl EigenSolver for DenseGeneralizedEigen {
         "DenseGeneralizedEigen"
     }
 
+    /// Solved on a scoped thread of its own: faer's AVX-512 kernels leave the upper halves of
+    /// the vector registers dirty, and on such a thread every later SSE instruction pays a
+    /// transition penalty (libm's `pow`, two calls per Steel02 update, ran ~10x slower in a
+    /// fiber analysis that followed an eigen analysis on the same thread).
     fn solve(
         &mut self,
+        pattern: &SparsityPattern,
+        k: &[f64],
+        m: &[f64],
+        n_modes: usize,
+    ) -> Result<EigenSolution, SolveError> {
+        let this = &*self;
+        std::thread::scope(|s| {
+            s.spawn(|| this.solve_on_this_thread(pattern, k, m, n_modes))
+                .join()
+                .unwrap_or_else(|_| {
+                    Err(SolveError::EigenNotConverged(format!(
+                        "{}: the eigen thread panicked",
+                        this.name()
+                    )))
+                })
+        })
+    }
+}
+
+impl DenseGeneralizedEigen {
+    fn solve_on_this_thread(
+        &self,
         pattern: &SparsityPattern,
         k: &[f64],
         m: &[f64],

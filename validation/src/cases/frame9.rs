@@ -77,20 +77,9 @@ pub struct Prepared {
 }
 
 /// The lowest `n` periods (dense generalized eigen on the current tangent).
-///
-/// Solved on a thread of its own: the dense eigen solver's AVX-512 kernels leave the upper
-/// halves of the vector registers in use ("dirty"), and on this state every later SSE
-/// instruction of the thread pays a transition penalty (libm's `pow` in Steel02 runs about
-/// 10x slower), so the transient analysis that follows would be several times slower.
 pub fn periods(d: &mut Domain, n: usize) -> Result<Vec<f64>, ValidationError> {
-    std::thread::scope(|s| {
-        s.spawn(|| {
-            let mut eigen = EigenAnalysis::new(Box::new(DenseGeneralizedEigen::new()));
-            Ok(eigen.solve(d, n)?.periods())
-        })
-        .join()
-        .map_err(|_| ValidationError::Other("the eigen thread panicked".into()))?
-    })
+    let mut eigen = EigenAnalysis::new(Box::new(DenseGeneralizedEigen::new()));
+    Ok(eigen.solve(d, n)?.periods())
 }
 
 /// Builds the elastic model of the reference and prepares it (see [`prepare_domain`]).
