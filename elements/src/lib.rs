@@ -17,6 +17,7 @@
 #![warn(missing_docs)]
 
 pub mod beam_column;
+pub mod devices;
 mod dual;
 pub mod elastic_beam;
 pub mod impact_rocking;
@@ -29,6 +30,9 @@ mod validate;
 pub mod zero_length_section;
 
 pub use beam_column::{BeamIntegration, DispBeamColumn, ForceBeamColumn, ForceIteration};
+pub use devices::{
+    ElastomericBearing, MrDamper, MrDamperParams, MrState, SsiFoundation, VoltageCommand,
+};
 pub use elastic_beam::{ElasticBeamColumn, ElasticSection2d, ElasticSection3d};
 pub use impact_rocking::{ImpactPhase, ImpactRockingParams, ZeroLengthImpactRocking};
 pub use line_mass::LineMass;

@@ -11,6 +11,7 @@ mod set;
 mod two_node_link;
 mod zero_length;
 
+pub(crate) use orientation::direction_coefficients;
 pub use orientation::Orientation;
 pub use two_node_link::{LinkOptions, TwoNodeLink};
 pub use zero_length::ZeroLength;

@@ -1,5 +1,6 @@
 //! Uniaxial stress-strain laws (OpenSees `uniaxialMaterial` equivalents).
 
+mod bouc_wen;
 mod concrete01;
 mod concrete02;
 mod elastic;
@@ -13,6 +14,7 @@ mod steel01;
 mod steel02;
 mod viscous;
 
+pub use bouc_wen::BoucWen;
 pub use concrete01::Concrete01;
 pub use concrete02::Concrete02;
 pub use elastic::Elastic;
