@@ -1,6 +1,7 @@
 //! The entries, one file per figure or table.
 
 mod eq4_10;
+mod fig2_2;
 mod fig4_13;
 mod fig4_15;
 mod fig4_29;
@@ -15,6 +16,7 @@ use crate::registry::Entry;
 /// Every entry, in dissertation order.
 pub fn all() -> Vec<Entry> {
     vec![
+        fig2_2::entry(),
         table2_3::entry(),
         eq4_10::entry(),
         fig4_13::entry(),
