@@ -47,6 +47,60 @@ impl AlphaOs {
     }
 }
 
+impl AlphaOs {
+    /// `(alpha, beta, gamma)`.
+    pub(crate) fn parameters(&self) -> (f64, f64, f64) {
+        (self.alpha, self.beta, self.gamma)
+    }
+}
+
+/// The predictor of Eq. 2.3: `u = u_c + dt v_c + dt^2/2 (1 - 2 beta) a_c`,
+/// `v = v_c + dt (1 - gamma) a_c`.
+pub(crate) fn predictor(
+    (beta, gamma): (f64, f64),
+    dt: f64,
+    (u_c, v_c, a_c): (&[f64], &[f64], &[f64]),
+    u: &mut [f64],
+    v: &mut [f64],
+) {
+    let cu = dt * dt / 2.0 * (1.0 - 2.0 * beta);
+    let cv = dt * (1.0 - gamma);
+    for i in 0..u.len() {
+        u[i] = u_c[i] + dt * v_c[i] + cu * a_c[i];
+        v[i] = v_c[i] + cv * a_c[i];
+    }
+}
+
+/// The corrector of Eq. 2.4 for an acceleration increment `delta` (from the predictor's
+/// zero acceleration, `delta = a_{n+1}`).
+pub(crate) fn corrector(
+    (beta, gamma): (f64, f64),
+    dt: f64,
+    delta: &[f64],
+    (u, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+) {
+    for (i, &d) in delta.iter().enumerate() {
+        a[i] += d;
+        u[i] += beta * dt * dt * d;
+        v[i] += gamma * dt * d;
+    }
+}
+
+/// The carried unbalance `e_{n+1} = (M a_{n+1} + alpha e_n) / (1 + alpha)`, in place.
+pub(crate) fn carry_unbalance(alpha: f64, ma: &[f64], e: &mut [f64]) {
+    for (e, &m) in e.iter_mut().zip(ma) {
+        *e = (m + alpha * *e) / (1.0 + alpha);
+    }
+}
+
+/// The right-hand side of Eq. 2.6 from the unbalance `r` at the predictor, in place:
+/// `(1 + alpha) r - alpha e_n`.
+pub(crate) fn right_hand_side(alpha: f64, e: &[f64], r: &mut [f64]) {
+    for (r, &e) in r.iter_mut().zip(e) {
+        *r = (1.0 + alpha) * *r - alpha * e;
+    }
+}
+
 impl Integrator for AlphaOs {
     fn name(&self) -> &'static str {
         "AlphaOS"
@@ -67,13 +121,14 @@ impl Integrator for AlphaOs {
             ops.mass_product(&st.a_c, &mut self.e);
             self.r_pred = vec![0.0; n];
         }
-        let cu = dt * dt / 2.0 * (1.0 - 2.0 * self.beta);
-        let cv = dt * (1.0 - self.gamma);
-        for i in 0..n {
-            st.u[i] = st.u_c[i] + dt * st.v_c[i] + cu * st.a_c[i];
-            st.v[i] = st.v_c[i] + cv * st.a_c[i];
-            st.a[i] = 0.0;
-        }
+        predictor(
+            (self.beta, self.gamma),
+            dt,
+            (&st.u_c, &st.v_c, &st.a_c),
+            &mut st.u,
+            &mut st.v,
+        );
+        st.a.iter_mut().for_each(|a| *a = 0.0);
         st.time = st.time_c + dt;
         st.eval_at_trial();
         Ok(())
@@ -89,9 +144,7 @@ impl Integrator for AlphaOs {
     }
     fn right_hand_side(&mut self, _st: &StepState, residual: &mut [f64]) {
         self.r_pred.copy_from_slice(residual);
-        for (r, &e) in residual.iter_mut().zip(&self.e) {
-            *r = (1.0 + self.alpha) * *r - self.alpha * e;
-        }
+        right_hand_side(self.alpha, &self.e, residual);
     }
     fn correct(
         &mut self,
@@ -99,20 +152,14 @@ impl Integrator for AlphaOs {
         delta: &mut [f64],
         _: &mut dyn SystemOps,
     ) -> Result<(), AnalysisError> {
-        let dt = st.dt;
-        for (i, &d) in delta.iter().enumerate() {
-            st.a[i] += d;
-            st.u[i] += self.beta * dt * dt * d;
-            st.v[i] += self.gamma * dt * d;
-        }
+        let StepState { u, v, a, dt, .. } = st;
+        corrector((self.beta, self.gamma), *dt, delta, (u, v, a));
         Ok(())
     }
     fn commit(&mut self, st: &StepState, ops: &mut dyn SystemOps) {
         // e_{n+1} = (M a_{n+1} + alpha e_n) / (1 + alpha)
         self.ma.resize(st.a.len(), 0.0);
         ops.mass_product(&st.a, &mut self.ma);
-        for (e, &m) in self.e.iter_mut().zip(&self.ma) {
-            *e = (m + self.alpha * *e) / (1.0 + self.alpha);
-        }
+        carry_unbalance(self.alpha, &self.ma, &mut self.e);
     }
 }

@@ -8,6 +8,7 @@ mod load_control;
 mod newmark;
 
 pub use alpha_os::AlphaOs;
+pub(crate) use alpha_os::{carry_unbalance, corrector, predictor, right_hand_side};
 pub use central_difference::CentralDifference;
 pub use displacement_control::DisplacementControl;
 pub use generalized_alpha::{GeneralizedAlpha, Hht};
