@@ -212,3 +212,53 @@ puts [nodeDisp 2 1]
         assert!((drift[0][0] / (exact / l) - 1.0).abs() < 1e-9, "{drift:?}");
     }
 }
+
+/// `timeSeries Path -time/-values` and `-fileTime/-filePath` (unequal times, `-factor`,
+/// `-useLast`): a spring k = 250 under 10 x factor(t) follows u = 10 factor(t) / 250 with
+/// factor(t) interpolated by hand between (0, 0), (0.35, 1), (0.6, 3), zero or held after.
+#[test]
+fn path_series_with_given_times() {
+    let dir = common::scratch("path_time");
+    std::fs::write(dir.join("t.txt"), "0.0\n0.35\n0.6\n").unwrap();
+    std::fs::write(dir.join("v.txt"), "0 1\n3\n").unwrap();
+    let script = "model basic -ndm 1 -ndf 1
+node 0 0.0
+node 1 0.0
+node 2 0.0
+fix 0 1
+uniaxialMaterial Elastic 1 250.0
+element zeroLength 1 0 1 -mat 1 -dir 1
+element zeroLength 2 0 2 -mat 1 -dir 1
+timeSeries Path 1 -time {0.0 0.35 0.6} -values {0 0.5 1.5} -factor 2.0
+timeSeries Path 2 -fileTime t.txt -filePath v.txt -useLast
+pattern Plain 1 1 { load 1 10.0 }
+pattern Plain 2 2 { load 2 10.0 }
+recorder Node -file u.out -time -precision 15 -node 1 2 -dof 1 disp
+system BandGeneral
+test NormUnbalance 1e-10 10
+algorithm Newton
+integrator LoadControl 0.1
+analysis Static
+if {[analyze 10] != 0} { exit 3 }
+";
+    let o = common::run_script(&dir, script);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    let factor = |t: f64| {
+        if t <= 0.35 {
+            t / 0.35
+        } else if t <= 0.6 {
+            1.0 + 2.0 * (t - 0.35) / 0.25
+        } else {
+            0.0
+        }
+    };
+    let u = common::rows(&dir.join("u.out"));
+    assert_eq!(u.len(), 10);
+    for r in &u {
+        let t = r[0];
+        let expect = 10.0 * factor(t) / 250.0;
+        let held = if t > 0.6 { 10.0 * 3.0 / 250.0 } else { expect };
+        assert!((r[1] - expect).abs() < 1e-12, "t {t}: {} vs {expect}", r[1]);
+        assert!((r[2] - held).abs() < 1e-12, "t {t}: {} vs {held}", r[2]);
+    }
+}

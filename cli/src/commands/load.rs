@@ -2,6 +2,7 @@
 //! `rayleigh`.
 
 use crate::args::Args;
+use crate::commands::path_time::PathTimeSeries;
 use crate::error::{CliError, Context};
 use crate::session::{PendingPattern, Reply, Session};
 use seisfe::kernel::{
@@ -27,8 +28,22 @@ pub fn read_numbers(path: &str, command: &str) -> Result<Vec<f64>, CliError> {
         .collect()
 }
 
+/// A Tcl list of numbers given as one word (`-values {...}`, `-time {...}`).
+fn number_list(a: &mut Args, what: &str) -> Result<Vec<f64>, CliError> {
+    let list = a.word(what)?;
+    list.split_whitespace()
+        .map(|w| {
+            w.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| a.error(format!("-{what}: '{w}' is not a finite number")))
+        })
+        .collect()
+}
+
 /// Parses a series after its type word: `Constant|Linear <-factor f>`,
-/// `Path -dt dt (-values {...} | -filePath f) <-factor f> <-startTime t0>`,
+/// `Path (-dt dt | -time {...} | -fileTime f) (-values {...} | -filePath f) <-factor f>
+/// <-startTime t0> <-useLast> <-prependZero>`,
 /// `Trig tStart tEnd period <-factor f> <-shift phi>`.
 fn series(kind: &str, a: &mut Args) -> Result<Box<dyn TimeSeries>, CliError> {
     let cmd = a.command().to_string();
@@ -48,33 +63,44 @@ fn series(kind: &str, a: &mut Args) -> Result<Box<dyn TimeSeries>, CliError> {
             })
         }
         "Path" | "Series" => {
-            let (mut dt, mut values, mut factor, mut start) = (None, None, 1.0, 0.0);
+            let (mut dt, mut times, mut values) = (None, None, None);
+            let (mut factor, mut start, mut use_last, mut prepend_zero) = (1.0, 0.0, false, false);
             while let Some(opt) = a.opt_word() {
                 match opt.as_str() {
                     "-dt" => dt = Some(a.f64("dt")?),
-                    "-values" => {
-                        let list = a.word("values")?;
-                        let mut v = Vec::new();
-                        for w in list.split_whitespace() {
-                            v.push(w.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(
-                                || a.error(format!("-values: '{w}' is not a finite number")),
-                            )?);
-                        }
-                        values = Some(v);
-                    }
+                    "-values" => values = Some(number_list(a, "values")?),
+                    "-time" => times = Some(number_list(a, "time")?),
                     "-filePath" => values = Some(read_numbers(&a.word("filePath")?, &cmd)?),
+                    "-fileTime" => times = Some(read_numbers(&a.word("fileTime")?, &cmd)?),
                     "-factor" => factor = a.f64("factor")?,
-                    "-startTime" => start = a.f64("startTime")?,
-                    "-time" | "-fileTime" | "-useLast" | "-prependZero" => {
-                        return Err(a.error(format!("option '{opt}' is not supported yet")))
-                    }
+                    "-startTime" | "-tStart" => start = a.f64("startTime")?,
+                    "-useLast" => use_last = true,
+                    "-prependZero" => prepend_zero = true,
                     other => return Err(a.unknown_option(other)),
                 }
             }
-            let dt = dt.ok_or_else(|| a.error("missing -dt"))?;
-            let values = values.ok_or_else(|| a.error("missing -values or -filePath"))?;
-            let p = PathSeries::new(dt, values, factor).ctx(&cmd)?;
-            Ok(Box::new(p.with_start_time(start)))
+            let mut values = values.ok_or_else(|| a.error("missing -values or -filePath"))?;
+            match (dt, times) {
+                (Some(_), Some(_)) => Err(a.error("give -dt or -time/-fileTime, not both")),
+                (None, None) => Err(a.error("missing -dt or -time/-fileTime")),
+                (None, Some(times)) => {
+                    if prepend_zero {
+                        return Err(a.error("-prependZero with -time is not supported yet"));
+                    }
+                    let p = PathTimeSeries::new(times, values, factor, start, use_last);
+                    Ok(Box::new(p.ctx(&cmd)?))
+                }
+                (Some(dt), None) => {
+                    if use_last {
+                        return Err(a.error("-useLast with -dt is not supported yet"));
+                    }
+                    if prepend_zero {
+                        values.insert(0, 0.0);
+                    }
+                    let p = PathSeries::new(dt, values, factor).ctx(&cmd)?;
+                    Ok(Box::new(p.with_start_time(start)))
+                }
+            }
         }
         "Trig" | "Sine" => {
             let (t0, t1, period) = (a.f64("tStart")?, a.f64("tEnd")?, a.f64("period")?);

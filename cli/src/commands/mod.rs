@@ -5,5 +5,6 @@ pub mod element;
 pub mod load;
 pub mod material;
 pub mod model;
+pub mod path_time;
 pub mod query;
 pub mod recorder;
