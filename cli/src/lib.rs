@@ -16,6 +16,8 @@ pub mod check;
 pub mod commands;
 pub mod error;
 pub mod motion_info;
+pub mod native;
+pub mod recording;
 pub mod session;
 pub mod tcl_front;
 

@@ -1,7 +1,7 @@
 //! The `seisfe` command line (see the crate documentation).
 
 use clap::{Parser, Subcommand};
-use seisfe_cli::{check, motion_info, run_script, Ending, RunMode};
+use seisfe_cli::{check, motion_info, native, run_script, Ending, RunMode};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -19,9 +19,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Runs an OpenSees Tcl script.
+    /// Runs an OpenSees Tcl script or a native model file (`.toml`).
     Run {
-        /// The script.
+        /// The script or model file.
         script: PathBuf,
         /// Folder for recorder files given with relative paths (default: the current one).
         #[arg(long)]
@@ -30,10 +30,18 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
-    /// Builds the model of a script without analysing it and reports problems.
+    /// Builds the model of a script or model file without analysing it and reports problems.
     Check {
-        /// The script.
+        /// The script or model file.
         script: PathBuf,
+    },
+    /// Runs a Tcl script and writes the commands it carried out as a native model file.
+    Convert {
+        /// The Tcl script.
+        script: PathBuf,
+        /// The model file to write (`.toml`).
+        #[arg(short, long)]
+        output: PathBuf,
     },
     /// Ground-motion records.
     Motions {
@@ -92,9 +100,15 @@ fn run(script: &Path, out: Option<PathBuf>, check_only: bool, quiet: bool) -> Ex
         out_dir,
         check_only,
         progress: !quiet && !check_only,
+        record: false,
     };
     let start = Instant::now();
-    let outcome = match run_script(script, mode) {
+    let outcome = if native::is_native(script) {
+        native::run_native(script, mode)
+    } else {
+        run_script(script, mode)
+    };
+    let outcome = match outcome {
         Ok(o) => o,
         Err(e) => {
             eprintln!("error: {e}");
@@ -208,6 +222,19 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Run { script, out, quiet } => run(&script, out, false, quiet),
         Command::Check { script } => run(&script, None, true, true),
+        Command::Convert { script, output } => {
+            let written = native::convert(&script).and_then(|text| {
+                std::fs::write(&output, text)
+                    .map_err(|e| format!("cannot write '{}': {e}", output.display()))
+            });
+            match written {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Command::Motions {
             command: MotionsCommand::Info { file },
         } => match motion_info::motion_info(&file) {

@@ -4,6 +4,7 @@
 use crate::args::Args;
 use crate::commands::{analysis, element, load, material, model, query, recorder};
 use crate::error::CliError;
+use crate::recording::Recording;
 use seisfe::kernel::{Domain, NodalLoad, Section, TimeSeries, UniaxialMaterial};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
@@ -60,6 +61,8 @@ pub struct RunMode {
     pub check_only: bool,
     /// Print progress of `analyze` to stderr.
     pub progress: bool,
+    /// Record the commands carried out (`seisfe convert`).
+    pub record: bool,
 }
 
 /// Everything an OpenSees script defines.
@@ -92,6 +95,8 @@ pub struct Session {
     pub strategy: analysis::Strategy,
     /// Summary counters.
     pub stats: RunStats,
+    /// The commands carried out, when recording (`seisfe convert`).
+    pub recording: Option<Recording>,
     notes: BTreeSet<String>,
 }
 
@@ -99,6 +104,7 @@ impl Session {
     /// An empty session.
     pub fn new(mode: RunMode) -> Self {
         Self {
+            recording: mode.record.then(Recording::new),
             mode,
             domain: None,
             materials: BTreeMap::new(),
@@ -139,8 +145,10 @@ impl Session {
         self.close_recorders()?;
         let mode = self.mode.clone();
         let notes = std::mem::take(&mut self.notes);
+        let recording = self.recording.take();
         *self = Session::new(mode);
         self.notes = notes;
+        self.recording = recording;
         Ok(())
     }
 
@@ -171,8 +179,19 @@ impl Session {
         Ok(())
     }
 
-    /// Runs one OpenSees command.
+    /// Runs one OpenSees command (and records it when recording).
     pub fn dispatch(&mut self, name: &str, words: Vec<String>) -> Result<Reply, CliError> {
+        let Some(_) = self.recording else {
+            return self.run_command(name, words);
+        };
+        let reply = self.run_command(name, words.clone());
+        if let (Ok(r), Some(rec)) = (&reply, self.recording.as_mut()) {
+            rec.record(name, words, matches!(r, Reply::Body(_)));
+        }
+        reply
+    }
+
+    fn run_command(&mut self, name: &str, words: Vec<String>) -> Result<Reply, CliError> {
         let mut a = Args::new(name, words);
         let a = &mut a;
         match name {
