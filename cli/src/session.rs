@@ -87,6 +87,10 @@ pub struct Session {
     pub series: BTreeMap<u32, Box<dyn TimeSeries>>,
     /// The open `pattern Plain`.
     pub pending: Option<PendingPattern>,
+    /// The tag of the open `pattern MultipleSupport`.
+    pub multiple_support: Option<u32>,
+    /// `groundMotion` definitions by tag.
+    pub ground_motions: BTreeMap<u32, load::GroundMotion>,
     /// The fiber section being filled by `patch`, `layer`, `fiber`.
     pub pending_section: Option<material::PendingFiberSection>,
     /// Recorders.
@@ -115,6 +119,8 @@ impl Session {
             integrations: BTreeMap::new(),
             series: BTreeMap::new(),
             pending: None,
+            multiple_support: None,
+            ground_motions: BTreeMap::new(),
             pending_section: None,
             recorders: Vec::new(),
             strategy: analysis::Strategy::default(),
@@ -213,6 +219,8 @@ impl Session {
             "pattern" => load::pattern(self, a),
             "load" => load::load(self, a),
             "sp" => load::sp(self, a),
+            "groundMotion" => load::ground_motion(self, a),
+            "imposedMotion" | "imposedSupportMotion" => load::imposed_motion(self, a),
             "rayleigh" => load::rayleigh(self, a),
             "recorder" => recorder::recorder(self, a),
             "record" => recorder::record_now(self, a),
@@ -245,7 +253,7 @@ impl Session {
     fn end_body(&mut self) -> Result<Reply, CliError> {
         if self.pending_section.is_some() {
             material::finish_fiber_section(self)?;
-        } else {
+        } else if self.multiple_support.take().is_none() {
             self.flush_pattern()?;
         }
         Ok(Reply::empty())
@@ -276,6 +284,9 @@ pub const COMMANDS: &[&str] = &[
     "pattern",
     "load",
     "sp",
+    "groundMotion",
+    "imposedMotion",
+    "imposedSupportMotion",
     "rayleigh",
     "recorder",
     "record",

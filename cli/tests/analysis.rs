@@ -262,3 +262,83 @@ if {[analyze 10] != 0} { exit 3 }
         assert!((r[2] - held).abs() < 1e-12, "t {t}: {} vs {held}", r[2]);
     }
 }
+
+/// `pattern MultipleSupport`: the base of a spring-mass oscillator (k = 4 pi^2 m, T = 1 s)
+/// follows `groundMotion -disp` = A sin(Omega t) through `imposedMotion`; from rest the mass
+/// moves as u = A w^2/(w^2 - W^2) (sin W t - (W/w) sin w t). Newmark average acceleration at
+/// dt = T/500 over 3 s: within 1 % of the peak; the base follows the series to 1e-12.
+#[test]
+fn multiple_support_base_motion_of_an_oscillator() {
+    let dir = common::scratch("multiple_support");
+    let (a, big_w) = (0.05, 2.0 * std::f64::consts::PI * 0.6);
+    let w = 2.0 * std::f64::consts::PI;
+    let script = format!(
+        "model basic -ndm 1 -ndf 1
+node 0 0.0
+node 1 0.0 -mass 1.0
+uniaxialMaterial Elastic 1 {k}
+element zeroLength 1 0 1 -mat 1 -dir 1
+timeSeries Trig 2 0.0 100.0 {period} -factor {a}
+pattern MultipleSupport 1 {{
+    groundMotion 7 Plain -disp 2
+    imposedMotion 0 1 7
+}}
+recorder Node -file u.out -time -precision 14 -node 0 1 -dof 1 disp
+system BandGeneral
+test NormDispIncr 1e-12 10
+algorithm Newton
+integrator Newmark 0.5 0.25
+analysis Transient
+if {{[analyze 1500 0.002] != 0}} {{ exit 3 }}
+",
+        k = w * w,
+        period = 2.0 * std::f64::consts::PI / big_w,
+    );
+    let o = common::run_script(&dir, &script);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    let rows = common::rows(&dir.join("u.out"));
+    assert_eq!(rows.len(), 1500);
+    let amp = a * w * w / (w * w - big_w * big_w);
+    let exact = |t: f64| amp * ((big_w * t).sin() - big_w / w * (w * t).sin());
+    let peak = rows.iter().fold(0.0_f64, |m, r| m.max(r[2].abs()));
+    for r in &rows {
+        let t = r[0];
+        assert!(
+            (r[1] - a * (big_w * t).sin()).abs() < 1e-12,
+            "base at {t}: {}",
+            r[1]
+        );
+        assert!(
+            (r[2] - exact(t)).abs() < 0.01 * peak,
+            "mass at {t}: {} vs {}",
+            r[2],
+            exact(t)
+        );
+    }
+}
+
+/// `imposedMotion` outside `pattern MultipleSupport`, or naming an undefined ground motion,
+/// is a one-line error with exit code 2.
+#[test]
+fn multiple_support_errors() {
+    for (name, body) in [
+        ("outside", "imposedMotion 0 1 7\n"),
+        (
+            "undefined",
+            "timeSeries Linear 2\npattern MultipleSupport 1 { imposedMotion 0 1 7 }\n",
+        ),
+        (
+            "no_disp",
+            "timeSeries Linear 2\npattern MultipleSupport 1 { groundMotion 7 Plain -accel 2 }\n",
+        ),
+    ] {
+        let dir = common::scratch(&format!("ms_{name}"));
+        let script = format!("model basic -ndm 1 -ndf 1\nnode 0 0.0\nnode 1 0.0\n{body}");
+        let o = common::run_script(&dir, &script);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", common::stderr(&o));
+        let err = common::stderr(&o);
+        let errors: Vec<&str> = err.lines().filter(|l| l.starts_with("error:")).collect();
+        assert_eq!(errors.len(), 1, "{name}: {err}");
+        assert!(errors[0].contains("groundMotion") || errors[0].contains("imposedMotion"));
+    }
+}

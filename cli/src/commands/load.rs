@@ -1,5 +1,5 @@
-//! `timeSeries Constant|Linear|Path|Trig`, `pattern Plain|UniformExcitation`, `load`, `sp`,
-//! `rayleigh`.
+//! `timeSeries Constant|Linear|Path|Trig`, `pattern Plain|UniformExcitation|MultipleSupport`,
+//! `load`, `sp`, `groundMotion`, `imposedMotion`, `rayleigh`.
 
 use crate::args::Args;
 use crate::commands::path_time::PathTimeSeries;
@@ -211,11 +211,97 @@ pub fn pattern(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             s.domain(&cmd)?.add_pattern(p).ctx(&cmd)?;
             Ok(Reply::empty())
         }
+        "MultipleSupport" => {
+            let body = a.word("{ groundMotion ... imposedMotion ... }")?;
+            a.finish()?;
+            s.multiple_support = Some(tag);
+            Ok(Reply::Body(body))
+        }
         other => Err(CliError::input(
             "pattern",
             format!("unknown or unsupported pattern type '{other}'"),
         )),
     }
+}
+
+/// A support motion of `pattern MultipleSupport` (OpenSees `groundMotion tag Plain`): the
+/// displacement series, with optional velocity and acceleration series (otherwise
+/// differentiated from the displacement), all scaled by `-fact`.
+#[derive(Clone, Debug)]
+pub struct GroundMotion {
+    disp: Box<dyn TimeSeries>,
+    vel: Option<Box<dyn TimeSeries>>,
+    accel: Option<Box<dyn TimeSeries>>,
+    factor: f64,
+}
+
+/// `groundMotion gmTag Plain -disp tsTag <-vel tsTag> <-accel tsTag> <-fact f>` inside
+/// `pattern MultipleSupport`.
+pub fn ground_motion(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    let tag = a.tag("gmTag")?;
+    a.rename(format!("groundMotion {tag}"));
+    if s.multiple_support.is_none() {
+        return Err(a.error("no open 'pattern MultipleSupport' for the ground motion"));
+    }
+    let kind = a.word("gmType")?;
+    if kind != "Plain" {
+        return Err(a.error(format!(
+            "ground motion type '{kind}' is not supported yet (Plain is)"
+        )));
+    }
+    let (mut disp, mut vel, mut accel, mut factor) = (None, None, None, 1.0);
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-disp" => disp = Some(series_ref(s, &a.word("tsTag")?, a)?),
+            "-vel" => vel = Some(series_ref(s, &a.word("tsTag")?, a)?),
+            "-accel" => accel = Some(series_ref(s, &a.word("tsTag")?, a)?),
+            "-fact" | "-factor" => factor = a.f64("fact")?,
+            "-int" => {
+                return Err(
+                    a.error("option '-int' is not supported yet: give the displacement with -disp")
+                )
+            }
+            other => return Err(a.unknown_option(other)),
+        }
+    }
+    let disp = disp
+        .ok_or_else(|| a.error("missing -disp (integrating -accel alone is not supported yet)"))?;
+    s.ground_motions.insert(
+        tag,
+        GroundMotion {
+            disp,
+            vel,
+            accel,
+            factor,
+        },
+    );
+    Ok(Reply::empty())
+}
+
+/// `imposedMotion nodeTag dof gmTag` inside `pattern MultipleSupport`: the DOF follows the
+/// ground motion's displacement (a prescribed-motion single-point constraint).
+pub fn imposed_motion(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    let node = a.tag("nodeTag")?;
+    let ndf = s.domain(a.command())?.ndf();
+    let dof = a.dof("dof", ndf)?;
+    let gm = a.tag("gmTag")?;
+    a.finish()?;
+    let cmd = format!("imposedMotion {node} {} {gm}", dof + 1);
+    if s.multiple_support.is_none() {
+        return Err(CliError::input(
+            &cmd,
+            "no open 'pattern MultipleSupport' for the imposed motion",
+        ));
+    }
+    let m = s
+        .ground_motions
+        .get(&gm)
+        .cloned()
+        .ok_or_else(|| CliError::input(&cmd, format!("groundMotion {gm} is not defined")))?;
+    s.domain(&cmd)?
+        .prescribe(NodeTag(node), dof, m.factor, m.disp, m.vel, m.accel)
+        .ctx(&cmd)?;
+    Ok(Reply::empty())
 }
 
 /// `load nodeTag v1 ... v_ndf <-const> <-pattern tag>` inside (or after) `pattern Plain`.
