@@ -167,6 +167,27 @@ impl AlphaOsCoordinator {
         &self.parts
     }
 
+    /// Starts from rest with the relative acceleration `a0` (effective DOF order) instead of
+    /// zero: the consistent start under a force `f(0) != 0` (a record whose first sample is
+    /// not zero: `M a0 = f(0)` at rest). Sets `e_0 = M a0` (Eq. 2.6's carried unbalance, as
+    /// the kernel's [`AlphaOs`] takes it from the domain's initial acceleration); without it
+    /// the first step misses `alpha f(0)`. Only before the first step.
+    pub fn set_initial_acceleration(&mut self, a0: &[f64]) -> Result<(), SubstructureError> {
+        if self.time != 0.0 || a0.len() != self.n || a0.iter().any(|x| !x.is_finite()) {
+            return Err(SubstructureError::Invalid {
+                object: "alpha-OS coordinator".into(),
+                reason: format!(
+                    "initial acceleration ({} finite values for {} DOFs) is set before the first step only",
+                    a0.len(),
+                    self.n
+                ),
+            });
+        }
+        self.a.copy_from_slice(a0);
+        mat_vec(self.n, &self.mass, a0, &mut self.e);
+        Ok(())
+    }
+
     fn factor(&mut self, dt: f64) -> Result<(), SubstructureError> {
         if self.factored_dt == Some(dt) {
             return Ok(());
@@ -233,7 +254,7 @@ impl AlphaOsCoordinator {
                 w.r[g] -= rk;
             }
         }
-        // the first step: e_0 = M a_0 with a_0 from equilibrium at rest (zero here)
+        // the first step: e_0 = M a_0 (zero, or set by `set_initial_acceleration`)
         right_hand_side(alpha, &self.e, &mut w.r);
         self.solver
             .solve(&mut w.r)

@@ -2,6 +2,7 @@
 
 mod eq4_10;
 mod fig2_2;
+mod fig2_4;
 mod fig4_13;
 mod fig4_15;
 mod fig4_29;
@@ -17,6 +18,10 @@ use crate::registry::Entry;
 pub fn all() -> Vec<Entry> {
     vec![
         fig2_2::entry(),
+        fig2_4::entry_a(),
+        fig2_4::entry_b(),
+        fig2_4::entry_c(),
+        fig2_4::entry_d(),
         table2_3::entry(),
         eq4_10::entry(),
         fig4_13::entry(),
