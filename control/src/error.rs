@@ -168,6 +168,14 @@ pub enum ControlError {
         /// Why it is invalid.
         reason: &'static str,
     },
+    /// A form that needs a linear state feedback got a nonlinear control law.
+    #[error("{object}: controller {controller} is not a linear state feedback (no gains to fold into the effective mass, Eq. 2.34)")]
+    NotLinear {
+        /// The object.
+        object: &'static str,
+        /// The controller's name.
+        controller: &'static str,
+    },
     /// A condensed (non-effective) DOF carries mass, so static condensation would lose it.
     #[error("state-space extraction: equation {equation} is not an effective DOF but carries mass {mass:e}")]
     MassOnCondensedDof {

@@ -13,6 +13,8 @@
 //! * [`SlidingSurface`] / [`SmcController`]: sliding-mode control of Yang et al. (1995) with the
 //!   regular-form surface (Eq. a.1-a.6) and the saturated controller (Eq. 2.39, 2.40);
 //! * [`Controller`]: the interface a time integrator calls at its predictor state;
+//! * [`ControlledAlphaOs`]: the controller inside the alpha-OS time integration of a
+//!   finite-element model (predictor form of Section 2.5.2, folded form of Eq. 2.34);
 //! * [`simulate()`]: exact-discretisation time stepping of a linear model under control;
 //! * [`NoniterativeDesign`]: the noniterative weighted least-squares passive design
 //!   (Eq. 2.41-2.49) with the exact bound-constrained solver [`box_qp()`].
@@ -23,6 +25,7 @@
 pub mod box_qp;
 pub mod building;
 pub mod condensation;
+pub mod controlled_alpha_os;
 pub mod controller;
 mod dense;
 pub mod error;
@@ -41,6 +44,7 @@ pub mod state_space;
 pub use box_qp::{box_qp, BoundState, BoxQpSolution};
 pub use building::ShearBuilding;
 pub use condensation::CondensedModel;
+pub use controlled_alpha_os::{ControlForm, ControlProbe, ControlledAlphaOs};
 pub use controller::{Controller, Measurement};
 pub use error::ControlError;
 pub use expm::expm;

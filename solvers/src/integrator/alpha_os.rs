@@ -45,6 +45,21 @@ impl AlphaOs {
             ma: Vec::new(),
         })
     }
+
+    /// `alpha` (Hilber's sign, in [-1/3, 0]).
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    /// `beta = (1 - alpha)^2 / 4` of the corrector, Eq. 2.4.
+    pub fn beta(&self) -> f64 {
+        self.beta
+    }
+
+    /// `gamma = (1 - 2 alpha) / 2` of the corrector, Eq. 2.4.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
 }
 
 impl Integrator for AlphaOs {
