@@ -32,13 +32,33 @@ pub fn shear_building(
     post_yield_ratio: f64,
     dampers: Option<StoryDampers>,
 ) -> Result<Domain, ModelError> {
-    if masses.len() != stiffness.len() || masses.is_empty() {
+    let stories = vec![yield_drift; stiffness.len()];
+    let dampers = vec![dampers; stiffness.len()];
+    shear_building_per_story(masses, stiffness, &stories, post_yield_ratio, &dampers)
+}
+
+/// [`shear_building`] with a yield drift and optional dampers per story (e.g. the passive
+/// designs of Table 2.4, or one story's properties disturbed as in Figure 2.13).
+pub fn shear_building_per_story(
+    masses: &[f64],
+    stiffness: &[f64],
+    yield_drifts: &[f64],
+    post_yield_ratio: f64,
+    dampers: &[Option<StoryDampers>],
+) -> Result<Domain, ModelError> {
+    if masses.len() != stiffness.len()
+        || masses.is_empty()
+        || yield_drifts.len() != stiffness.len()
+        || dampers.len() != stiffness.len()
+    {
         return Err(ModelError::Invalid {
             object: "shear building".into(),
             reason: format!(
-                "{} masses and {} story stiffnesses given",
+                "{} masses, {} story stiffnesses, {} yield drifts and {} damper entries given",
                 masses.len(),
-                stiffness.len()
+                stiffness.len(),
+                yield_drifts.len(),
+                dampers.len()
             ),
         });
     }
@@ -50,14 +70,14 @@ pub fn shear_building(
         d.add_node(tag, &[0.0])?;
         d.set_mass(tag, &[m])?;
     }
-    for (i, &k) in stiffness.iter().enumerate() {
+    for (i, (&k, &yield_drift)) in stiffness.iter().zip(yield_drifts).enumerate() {
         let story = i + 1;
         let tag = EleTag(story as u32);
         let spring = Steel01::new(k * yield_drift, k, post_yield_ratio)
             .map_err(|e| material_error(story, e))?;
         let mut materials: Vec<Box<dyn UniaxialMaterial>> = vec![Box::new(spring)];
         let mut dirs = vec![1];
-        if let Some(dmp) = dampers {
+        if let Some(dmp) = dampers[i] {
             let v = Viscous::new(dmp.c, dmp.alpha).map_err(|e| material_error(story, e))?;
             materials.push(Box::new(v));
             dirs.push(1);

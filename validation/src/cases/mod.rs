@@ -4,3 +4,4 @@
 pub mod fiber_wall;
 pub mod frame9;
 pub mod frame9_fiber;
+pub mod shear8_control;

@@ -15,6 +15,11 @@ const MASS: f64 = 345.6;
 const K: [f64; 8] = [3.4e5, 3.2e5, 2.85e5, 2.69e5, 2.43e5, 2.07e5, 1.69e5, 1.37e5];
 const DY: f64 = 0.02;
 const B: f64 = 0.1;
+/// Table 2.3 columns (4), (5), (8), (9) as printed.
+const LQR_DRIFT: [f64; 8] = [2.53, 2.03, 1.86, 1.77, 1.70, 1.65, 1.51, 1.08];
+const SMC_DRIFT: [f64; 8] = [0.94, 0.95, 1.24, 0.95, 0.90, 0.83, 0.69, 0.42];
+const LQR_ACC: [f64; 8] = [3.56, 3.63, 3.87, 4.11, 4.36, 3.97, 3.84, 4.80];
+const SMC_ACC: [f64; 8] = [3.83, 3.93, 3.10, 3.25, 3.27, 3.25, 3.25, 3.25];
 /// Table 2.3 columns (2), (3), (6), (7) as printed.
 const UNCONTROLLED_DRIFT: [f64; 8] = [4.77, 3.66, 3.17, 2.08, 2.41, 4.14, 3.46, 1.80];
 const PASSIVE_DRIFT: [f64; 8] = [2.33, 2.11, 2.08, 1.87, 1.68, 1.46, 1.11, 0.55];
@@ -24,7 +29,7 @@ const PASSIVE_ACC: [f64; 8] = [2.88, 2.55, 2.73, 3.01, 3.35, 3.74, 4.11, 4.29];
 pub(super) fn entry() -> Entry {
     Entry {
         id: "table2.3",
-        title: "8-story shear building, uncontrolled and passive dampers (columns 2, 3, 6, 7)",
+        title: "8-story shear building: uncontrolled, passive dampers, LQR and SMC inside the FE integration",
         status: Status::Exact,
         quick_in_tests: true,
         run,
@@ -172,6 +177,8 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     tables.insert("uncontrolled_newmark".into(), json!({"drift_cm": unc.drift_cm, "total_acc": unc.acc,
         "dissertation_col2": UNCONTROLLED_DRIFT, "dissertation_col6": UNCONTROLLED_ACC, "iterations_mean": unc.iterations_mean}));
 
+    active_columns(&mut checks, &mut tables, &unc, dt)?;
+
     if !opts.quick {
         let c5 = StoryDampers {
             c: 5000.0,
@@ -294,9 +301,69 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "integrator": "Newmark(1/2, 1/4); alpha-OS(alpha = 0) where stated",
             "test": "NormDispIncr 1e-10, 50",
             "dampers": "Viscous(c, 0.5) per story; the table's passive column behaves as c = 5 MN(s/m)^0.5 (both readings shown)",
+            "active": "one actuator per story (H = T_s^T), controller inside the alpha-OS (alpha = 0) of the FE model at the record dt: LQR folded into the effective mass (Eq. 2.34), SMC device form (Eq. 2.40) measured at the predictor (Section 2.5.2)",
+            "lqr_weights": format!("Q = I (m, m/s), R = {:e} I (kN^-2): identity weights read literally in kN, m, s give a negligible gain (peak force < 1 kN)", crate::cases::shear8_control::LQR_R_SCALE),
+            "smc": "Q = I, alpha* = 0.9, u_max = 8500 kN, delta = 1e6",
         }),
         checks,
         plot: Some(plot),
         tables: serde_json::Value::Object(tables),
     })
+}
+
+/// Columns (4), (5), (8), (9): LQR (gains folded into the alpha-OS effective mass, Eq. 2.34)
+/// and SMC (device form Eq. 2.40 at the predictor, Section 2.5.2) on the nonlinear FE model.
+fn active_columns(
+    checks: &mut Vec<Check>,
+    tables: &mut serde_json::Map<String, serde_json::Value>,
+    unc: &Peaks,
+    dt: f64,
+) -> Result<(), ValidationError> {
+    use crate::cases::shear8_control::{peaks, record, run_fe, Active, Stories};
+    let motion = record()?;
+    let steps = (motion.duration() / dt).round() as usize;
+    let mut out = Vec::new();
+    for active in [Active::Lqr, Active::Smc] {
+        let h = run_fe(&motion, dt, steps, &Stories::nominal(), Some(active), None)?;
+        let drift: Vec<f64> = peaks(&h.drift).iter().map(|d| d * 100.0).collect();
+        let acc = peaks(&h.acc);
+        let force = peaks(&h.control);
+        let label = active.label();
+        for (s, (&d, &u)) in drift.iter().zip(&unc.drift_cm).enumerate() {
+            let name = format!("{label} drift story {} below uncontrolled", s + 1);
+            checks.push(Check::at_most(name, d, u, "cm"));
+        }
+        let (ref_d, ref_a) = match active {
+            Active::Lqr => (LQR_DRIFT, LQR_ACC),
+            Active::Smc => (SMC_DRIFT, SMC_ACC),
+        };
+        for (s, (&a, &u)) in acc.iter().zip(&unc.acc).enumerate() {
+            let name = format!("{label} total accel floor {} below uncontrolled", s + 1);
+            checks.push(Check::at_most(name, a, u, "m/s^2"));
+        }
+        if active == Active::Smc {
+            // SMC does not depend on the weight scale (full actuation: S = x + x'), so the
+            // dissertation's columns (5), (9) are reproduced without substitution
+            for (s, (&d, &r)) in drift.iter().zip(&SMC_DRIFT).enumerate() {
+                let name = format!("SMC drift story {} vs dissertation col (5)", s + 1);
+                checks.push(Check::rel(name, d, r, 0.15, "cm"));
+            }
+            for (s, (&a, &r)) in acc.iter().zip(&SMC_ACC).enumerate() {
+                let name = format!("SMC total accel floor {} vs dissertation col (9)", s + 1);
+                checks.push(Check::rel(name, a, r, 0.15, "m/s^2"));
+            }
+        }
+        tables.insert(
+            format!("{}_fe", label.to_lowercase()),
+            json!({"drift_cm": drift, "total_acc": acc, "peak_control_kN": force,
+                   "dissertation_drift": ref_d, "dissertation_acc": ref_a}),
+        );
+        out.push((drift, acc));
+    }
+    let (lqr, smc) = (&out[0], &out[1]);
+    for (s, (&m, &l)) in smc.0.iter().zip(&lqr.0).enumerate() {
+        let name = format!("SMC drift story {} below LQR", s + 1);
+        checks.push(Check::at_most(name, m, l, "cm"));
+    }
+    Ok(())
 }
