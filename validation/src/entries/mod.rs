@@ -1,6 +1,7 @@
 //! The entries, one file per figure or table.
 
 mod eq4_10;
+mod fig2_9;
 mod fig4_13;
 mod fig4_15;
 mod fig4_29;
@@ -16,6 +17,7 @@ use crate::registry::Entry;
 pub fn all() -> Vec<Entry> {
     vec![
         table2_3::entry(),
+        fig2_9::entry(),
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),
