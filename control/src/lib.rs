@@ -50,7 +50,7 @@ pub use error::ControlError;
 pub use expm::expm;
 pub use lqr::{LqrController, LqrDesign, OutputMap};
 pub use lyapunov::{lyapunov, LyapunovSolution};
-pub use passive::{NoniterativeDesign, PassiveDesign};
+pub use passive::{EquivalentAverage, NoniterativeDesign, PassiveDesign};
 pub use riccati::{Care, CareSolution};
 pub use simulate::{simulate, Discretization, Simulation};
 pub use sliding::SlidingSurface;

@@ -12,7 +12,7 @@
 
 use crate::box_qp::{box_qp, BoxQpSolution};
 use crate::controller::check_slice;
-use crate::dense::{check_finite, check_shape};
+use crate::dense::{check_finite, check_shape, solve_tol};
 use crate::error::ControlError;
 use faer::{Mat, MatRef};
 
@@ -207,5 +207,95 @@ impl NoniterativeDesign {
             error_at_zero: self.constant,
             solution,
         })
+    }
+}
+
+/// The equivalent-average design (Section 2.6.2): the least-squares estimate
+/// `y^(t) = (A^T A)^-1 A^T b` of every sample (Eq. 2.50) averaged over the window
+/// `[t_start, t_end]` (Eq. 2.51, trapezoidal in time). Samples whose `A^T A` is singular
+/// (reciprocal condition below `1e-12`, e.g. at rest) carry no estimate and are left out
+/// of the average. The average is finally clipped onto the design bounds.
+#[derive(Clone, Debug)]
+pub struct EquivalentAverage {
+    sum: Vec<f64>,
+    weight: f64,
+    last: Option<(f64, Vec<f64>)>,
+    window: (f64, f64),
+}
+
+impl EquivalentAverage {
+    /// Averages over `window = (t_start, t_end)` for `n_unknowns` unknowns.
+    pub fn new(n_unknowns: usize, window: (f64, f64)) -> Result<Self, ControlError> {
+        if !(window.1 > window.0 && window.0.is_finite() && window.1.is_finite()) {
+            return Err(ControlError::InvalidParameter {
+                object: "equivalent average design",
+                name: "t_end",
+                value: window.1,
+                reason: "the window must be finite with t_end > t_start",
+            });
+        }
+        Ok(Self {
+            sum: vec![0.0; n_unknowns],
+            weight: 0.0,
+            last: None,
+            window,
+        })
+    }
+
+    /// Adds the sample at time `t` of the linear form of `design` (Eq. 2.47).
+    pub fn add_sample(
+        &mut self,
+        design: &NoniterativeDesign,
+        t: f64,
+        u: &[f64],
+        f_s: &[f64],
+        velocity: &[f64],
+    ) -> Result<(), ControlError> {
+        if t < self.window.0 || t > self.window.1 {
+            return Ok(());
+        }
+        let (a, b) = design.linear_form(u, f_s, velocity)?;
+        let ata = a.transpose() * &a;
+        let bm = Mat::from_fn(b.len(), 1, |i, _| b[i]);
+        let atb = a.transpose() * &bm;
+        let Ok(y) = solve_tol(
+            OBJECT,
+            "A^T A (Eq. 2.50)",
+            ata.as_ref(),
+            atb.as_ref(),
+            1e-12,
+        ) else {
+            self.last = None;
+            return Ok(());
+        };
+        let y: Vec<f64> = (0..y.nrows()).map(|i| y[(i, 0)]).collect();
+        if let Some((t0, y0)) = &self.last {
+            let h = t - t0;
+            for ((s, a), b) in self.sum.iter_mut().zip(y0).zip(&y) {
+                *s += 0.5 * h * (a + b);
+            }
+            self.weight += h;
+        }
+        self.last = Some((t, y));
+        Ok(())
+    }
+
+    /// The average `y_bar` (Eq. 2.51) clipped onto `[lower, upper]`; errors when no two
+    /// consecutive samples carried an estimate.
+    pub fn solve(&self, lower: &[f64], upper: &[f64]) -> Result<Vec<f64>, ControlError> {
+        if !(self.weight > 0.0) {
+            return Err(ControlError::InvalidParameter {
+                object: "equivalent average design",
+                name: "samples",
+                value: 0.0,
+                reason: "no two consecutive samples in the window had a regular A^T A",
+            });
+        }
+        Ok(self
+            .sum
+            .iter()
+            .zip(lower.iter().zip(upper))
+            .map(|(s, (&lo, &hi))| (s / self.weight).clamp(lo, hi))
+            .collect())
     }
 }

@@ -183,3 +183,46 @@ fn passive_design_rejects_bad_input() {
         })
     ));
 }
+
+#[test]
+fn equivalent_average_recovers_dampers_that_reproduce_the_control_force() {
+    // control forces that equal the forces of known dampers c* (alpha = 0.5): every
+    // per-sample estimate of Eq. 2.50 is c*, so is their average (Eq. 2.51)
+    let bld = ShearBuilding::table_2_2();
+    let n = bld.n();
+    let t_d = bld.drift_matrix();
+    let h = t_d.transpose().to_owned();
+    let t_s = Mat::<f64>::zeros(n, 0);
+    let design = NoniterativeDesign::new(h.as_ref(), t_s.as_ref(), t_d.as_ref(), 0.5).unwrap();
+    let c_star: Vec<f64> = (0..n).map(|i| 1000.0 * (1.0 + i as f64)).collect();
+    let mut avg = seisfe_control::EquivalentAverage::new(n, (0.0, 10.0)).unwrap();
+    for k in 0..=200 {
+        let t = k as f64 * 0.05;
+        let v: Vec<f64> = (0..n)
+            .map(|i| (1.3 * t + 0.7 * i as f64).sin() * (1.0 + i as f64))
+            .collect();
+        // U_i = -c*_i |v_d,i|^0.5 sgn v_d,i, with H = T_d^T: H U = -F_d (Eq. 2.43)
+        let u: Vec<f64> = (0..n)
+            .map(|i| {
+                let vd: f64 = (0..n).map(|j| t_d[(i, j)] * v[j]).sum();
+                -c_star[i] * vd.abs().sqrt().copysign(vd)
+            })
+            .collect();
+        avg.add_sample(&design, t, &u, &[], &v).unwrap();
+    }
+    let c = avg.solve(&[0.0; 8], &[5e4; 8]).unwrap();
+    for i in 0..n {
+        assert!(
+            (c[i] - c_star[i]).abs() < 1e-8 * c_star[i],
+            "c[{i}] = {} vs {}",
+            c[i],
+            c_star[i]
+        );
+    }
+    // an empty window is a typed error
+    let empty = seisfe_control::EquivalentAverage::new(n, (20.0, 30.0)).unwrap();
+    assert!(matches!(
+        empty.solve(&[0.0; 8], &[1.0; 8]),
+        Err(ControlError::InvalidParameter { .. })
+    ));
+}

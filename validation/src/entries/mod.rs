@@ -10,6 +10,7 @@ mod fig4_43;
 mod fig5_2;
 mod fig5_4;
 mod table2_3;
+mod table2_4;
 
 use crate::registry::Entry;
 
@@ -18,6 +19,7 @@ pub fn all() -> Vec<Entry> {
     vec![
         table2_3::entry(),
         fig2_9::entry(),
+        table2_4::entry(),
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),

@@ -1,0 +1,193 @@
+//! Table 2.4 (with the responses of Figures 2.10-2.13): nonlinear viscous dampers
+//! (`alpha = 0.5`, `c_d` in 0-50 MN(s/m)^0.5 per story) identified from the LQR and SMC
+//! runs of table2.3 by the noniterative procedure (Eq. 2.41-2.49) and, from SMC, by the
+//! equivalent-average procedure (Eq. 2.50-2.51, whole record and a peak window); the
+//! responses of the passive designs; the SMC run with the first story's stiffness and
+//! yield drift disturbed by 10 % (Figure 2.13). No weakening (`beta = 1`: the text designs
+//! dampers only). The hybrid-genetic row (Xie et al. 2018) is shown for reference.
+
+use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
+use crate::registry::{Entry, RunOptions, ValidationError};
+use crate::report::{Check, Outcome, Plot, Status};
+use faer::Mat;
+use seisfe_control::{EquivalentAverage, NoniterativeDesign, ShearBuilding};
+use serde_json::json;
+
+/// Table 2.4 as printed (MN(s/m)^0.5).
+const LC_ROW: [f64; 8] = [5.5, 5.8, 5.0, 4.4, 2.9, 1.7, 1.0, 0.6];
+const SMC_ROW: [f64; 8] = [13.3, 9.6, 5.1, 8.5, 9.9, 8.9, 7.7, 5.4];
+const GENETIC_ROW: [f64; 8] = [12.4, 9.7, 7.9, 7.1, 6.5, 6.4, 8.3, 8.0];
+/// Upper bound of `c_d` (kN (s/m)^0.5).
+const C_MAX: f64 = 50_000.0;
+
+pub(super) fn entry() -> Entry {
+    Entry {
+        id: "table2.4",
+        title: "Optimal damper coefficients from LQR and SMC (noniterative and equivalent-average), passive responses, 10 % disturbance",
+        status: Status::Exact,
+        quick_in_tests: false,
+        run,
+    }
+}
+
+fn other(e: impl std::fmt::Display) -> ValidationError {
+    ValidationError::Other(e.to_string())
+}
+
+fn design_problem() -> Result<NoniterativeDesign, ValidationError> {
+    let bld = ShearBuilding::table_2_2();
+    let t_d = bld.drift_matrix();
+    let h = t_d.transpose().to_owned();
+    // beta = 1 (no weakening): no T_s columns, Err = -H U - F_d
+    let t_s = Mat::<f64>::zeros(bld.n(), 0);
+    NoniterativeDesign::new(h.as_ref(), t_s.as_ref(), t_d.as_ref(), 0.5).map_err(other)
+}
+
+fn noniterative(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
+    let mut d = design_problem()?;
+    let last = h.t.len() - 1;
+    for k in 0..=last {
+        let w = if k == 0 || k == last { dt / 2.0 } else { dt };
+        d.add_sample(w, &h.control[k], &[], &h.vel[k], None)
+            .map_err(other)?;
+    }
+    Ok(d.solve((&[], &[]), (&[0.0; 8], &[C_MAX; 8]))
+        .map_err(other)?
+        .c_d)
+}
+
+fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, ValidationError> {
+    let d = design_problem()?;
+    let mut avg = EquivalentAverage::new(8, window).map_err(other)?;
+    for k in 0..h.t.len() {
+        avg.add_sample(&d, h.t[k], &h.control[k], &[], &h.vel[k])
+            .map_err(other)?;
+    }
+    avg.solve(&[0.0; 8], &[C_MAX; 8]).map_err(other)
+}
+
+fn mn(c: &[f64]) -> Vec<f64> {
+    c.iter().map(|x| x / 1000.0).collect()
+}
+
+fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
+    let motion = record()?;
+    let dt = motion.dt();
+    let steps = (motion.duration() / dt).round() as usize;
+    let nominal = Stories::nominal();
+    let unc = run_fe(&motion, dt, steps, &nominal, None, None)?;
+    let lqr = run_fe(&motion, dt, steps, &nominal, Some(Active::Lqr), None)?;
+    let smc = run_fe(&motion, dt, steps, &nominal, Some(Active::Smc), None)?;
+    let designs = [
+        ("Passive control LC (noniterative)", noniterative(&lqr, dt)?),
+        (
+            "Passive control SMC (noniterative)",
+            noniterative(&smc, dt)?,
+        ),
+        (
+            "Equivalent average SMC (whole record)",
+            average(&smc, (0.0, motion.duration()))?,
+        ),
+        (
+            "Equivalent average SMC (peak window 2-8 s)",
+            average(&smc, (2.0, 8.0))?,
+        ),
+        (
+            "Hybrid genetic (Xie et al. 2018)",
+            GENETIC_ROW.iter().map(|c| c * 1000.0).collect(),
+        ),
+    ];
+    let drift_ratio = |h: &History| -> Vec<f64> {
+        peaks(&h.drift)
+            .iter()
+            .map(|d| 100.0 * d / STORY_HEIGHT)
+            .collect()
+    };
+    let mut checks = Vec::new();
+    let mut rows = serde_json::Map::new();
+    let unc_dr = drift_ratio(&unc);
+    let mut plot = Plot::new(
+        "Figures 2.10-2.12: peak inter-story drift ratio, active and passive designs",
+        "peak inter-story drift ratio (%)",
+        "story",
+    );
+    let story_line = |v: &[f64]| {
+        v.iter()
+            .enumerate()
+            .map(|(i, &x)| (x, (i + 1) as f64))
+            .collect()
+    };
+    plot = plot.line("uncontrolled", story_line(&unc_dr));
+    plot = plot.line("LQR (active)", story_line(&drift_ratio(&lqr)));
+    plot = plot.line("SMC (active)", story_line(&drift_ratio(&smc)));
+    for (name, c) in &designs {
+        let h = run_fe(&motion, dt, steps, &nominal, None, Some((c, 0.5)))?;
+        let dr = drift_ratio(&h);
+        let acc = peaks(&h.acc);
+        // the designs lower the largest story drift ratio (story-wise, the dampers move
+        // yielding between stories: stories 3-4 may exceed their uncontrolled peaks)
+        if !name.starts_with("Equivalent average SMC (peak") {
+            let max = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(*x));
+            checks.push(Check::at_most(
+                format!("{name}: largest drift ratio below uncontrolled"),
+                max(&dr),
+                max(&unc_dr),
+                "%",
+            ));
+        }
+        rows.insert(
+            name.to_string(),
+            json!({"c_MN": mn(c), "peak_drift_ratio_pct": dr, "peak_total_acc": acc}),
+        );
+        plot = plot.line(name, story_line(&dr));
+    }
+    // the SMC design adds more damping than the LC design (Table 2.4: 68.4 vs 26.9 MN total)
+    let total = |c: &[f64]| c.iter().sum::<f64>() / 1000.0;
+    checks.push(Check::at_most(
+        "total c_d: LC design below SMC design",
+        total(&designs[0].1),
+        total(&designs[1].1),
+        "MN(s/m)^0.5",
+    ));
+    // Figure 2.13: 10 % disturbance of story 1, SMC response nearly unchanged
+    let disturbed = run_fe(
+        &motion,
+        dt,
+        steps,
+        &Stories::disturbed(0.1),
+        Some(Active::Smc),
+        None,
+    )?;
+    let (d0, d1) = (drift_ratio(&smc), drift_ratio(&disturbed));
+    let worst = d0
+        .iter()
+        .zip(&d1)
+        .map(|(a, b)| (a - b).abs() / a)
+        .fold(0.0f64, f64::max);
+    checks.push(Check::at_most(
+        "Figure 2.13: SMC peak drift change under 10 % disturbance below 10 % (max over stories)",
+        worst,
+        0.1,
+        "-",
+    ));
+    Ok(Outcome {
+        inputs: json!({
+            "record": crate::cases::shear8_control::RECORD,
+            "dt": dt,
+            "dampers": "Viscous(c_d, 0.5) per story, c_d in [0, 50] MN(s/m)^0.5, beta = 1",
+            "weights": "W = I, trapezoidal in time",
+            "passive_runs": "Newmark average acceleration, KrylovNewton (as table2.3's passive columns)",
+            "dissertation_table_2_4": {"LC": LC_ROW, "SMC": SMC_ROW, "hybrid_genetic": GENETIC_ROW},
+        }),
+        checks,
+        plot: Some(plot),
+        tables: json!({
+            "designs": rows,
+            "uncontrolled_drift_ratio_pct": unc_dr,
+            "smc_drift_ratio_pct": d0,
+            "smc_disturbed_drift_ratio_pct": d1,
+            "smc_disturbed_max_rel_change": worst,
+            "lqr_drift_ratio_pct": drift_ratio(&lqr),
+        }),
+    })
+}
