@@ -3,6 +3,7 @@
 mod eq4_10;
 mod fig2_2;
 mod fig2_4;
+mod fig2_9;
 mod fig4_13;
 mod fig4_15;
 mod fig4_29;
@@ -11,6 +12,7 @@ mod fig4_43;
 mod fig5_2;
 mod fig5_4;
 mod table2_3;
+mod table2_4;
 
 use crate::registry::Entry;
 
@@ -23,6 +25,8 @@ pub fn all() -> Vec<Entry> {
         fig2_4::entry_c(),
         fig2_4::entry_d(),
         table2_3::entry(),
+        fig2_9::entry(),
+        table2_4::entry(),
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),
