@@ -8,8 +8,8 @@ use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::kernel::TrigSeries;
 use seisfe::motions::pulses::TypeA;
 use seisfe::motions::G;
-use seisfe::rocking::fe::{SpringModel, TransientOptions};
-use seisfe::rocking::rigid::{rock, BlockState, RigidBlock};
+use seisfe::rocking::fe::{FeHistory, SpringModel, TransientOptions};
+use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, RockingResponse};
 use seisfe::rocking::RockingOptions;
 use serde_json::json;
 
@@ -25,8 +25,56 @@ pub(super) fn entry() -> Entry {
     }
 }
 
-fn other(e: impl std::fmt::Display) -> ValidationError {
+pub(super) fn other(e: impl std::fmt::Display) -> ValidationError {
     ValidationError::Other(e.to_string())
+}
+
+/// The SM of a block and the analytical (Housner) block under the same Type-A pulse.
+pub(super) struct SmVsHousner {
+    /// The block.
+    pub block: RigidBlock,
+    /// Its spring model.
+    pub sm: SpringModel,
+    /// The SM's history.
+    pub fe: FeHistory,
+    /// The analytical response.
+    pub housner: RockingResponse,
+}
+
+/// Runs the SM (Newmark, step `dt`) of the block of half-width `b`, half-height `h` and mass
+/// `mass`, and the analytical block, under the Type-A pulse `ap`, `tp` for `t_end` seconds.
+pub(super) fn sm_vs_housner(
+    b: f64,
+    h: f64,
+    mass: f64,
+    ap: f64,
+    tp: f64,
+    dt: f64,
+    t_end: f64,
+) -> Result<SmVsHousner, ValidationError> {
+    let block = RigidBlock::new(b, h).map_err(other)?;
+    let sm = SpringModel::new(block, mass).map_err(other)?;
+    let mut model = sm.build().map_err(other)?;
+    let fe = model
+        .run(
+            Box::new(TrigSeries::new(0.0, tp, tp, ap)?),
+            &TransientOptions::new(dt, t_end),
+        )
+        .map_err(other)?;
+    let pulse = TypeA::new(ap, tp)?;
+    let housner = rock(
+        &block,
+        &pulse,
+        &BlockState::at_rest(0.0),
+        &RockingOptions::new(t_end).with_breakpoints(&[tp]),
+    )
+    .map_err(other)?;
+    Ok(SmVsHousner {
+        block,
+        sm,
+        fe,
+        housner,
+    })
 }
 
 fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
@@ -45,24 +93,12 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let os_theta: Vec<f64> = rows.iter().map(|r| r[ith]).collect();
     let (ap, tp, dt) = (0.45 * G, 1.0, 1e-3);
     let t_end = *os_t.last().unwrap_or(&10.0);
-
-    let block = RigidBlock::new(1.0, 4.0).map_err(other)?;
-    let sm = SpringModel::new(block, 40.0).map_err(other)?;
-    let mut model = sm.build().map_err(other)?;
-    let h = model
-        .run(
-            Box::new(TrigSeries::new(0.0, tp, tp, ap)?),
-            &TransientOptions::new(dt, t_end),
-        )
-        .map_err(other)?;
-    let pulse = TypeA::new(ap, tp)?;
-    let housner = rock(
-        &block,
-        &pulse,
-        &BlockState::at_rest(0.0),
-        &RockingOptions::new(t_end).with_breakpoints(&[tp]),
-    )
-    .map_err(other)?;
+    let SmVsHousner {
+        block,
+        sm,
+        fe: h,
+        housner,
+    } = sm_vs_housner(1.0, 4.0, 40.0, ap, tp, dt, t_end)?;
 
     let alpha = block.slenderness();
     let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));

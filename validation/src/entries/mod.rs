@@ -3,6 +3,7 @@
 mod eq4_10;
 mod fig4_13;
 mod fig4_15;
+mod fig4_16;
 mod fig4_29;
 mod fig4_36;
 mod fig4_43;
@@ -19,6 +20,7 @@ pub fn all() -> Vec<Entry> {
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),
+        fig4_16::entry(),
         fig4_29::entry(),
         fig4_36::entry(),
         fig4_43::entry(),
