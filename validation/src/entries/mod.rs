@@ -4,6 +4,8 @@ mod eq4_10;
 mod fig4_13;
 mod fig4_15;
 mod fig4_16;
+mod fig4_19;
+mod fig4_19_runs;
 mod fig4_29;
 mod fig4_36;
 mod fig4_43;
@@ -21,6 +23,12 @@ pub fn all() -> Vec<Entry> {
         fig4_13::entry(),
         fig4_15::entry(),
         fig4_16::entry(),
+        fig4_19::entry("fig4.19"),
+        fig4_19::entry("fig4.20"),
+        fig4_19::entry("fig4.21"),
+        fig4_19::entry("fig4.22"),
+        fig4_19::entry("fig4.24"),
+        fig4_19::entry("fig4.25"),
         fig4_29::entry(),
         fig4_36::entry(),
         fig4_43::entry(),
