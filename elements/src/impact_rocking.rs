@@ -55,6 +55,20 @@ pub struct ImpactPhase {
 }
 
 impl ImpactPhase {
+    /// The impact of width `n` that dissipates `E_ini (1 - r²)` through a base of half
+    /// width `b`, resisting a motion of sign `sign`: amplitude `E_ini (1 - r²) / (2 b n √π)`
+    /// (Eq. 4.32), `θ_i = 2.576 n / √2` (Eq. 4.34).
+    pub fn new(e_ini: f64, r: f64, n: f64, b: f64, sign: f64) -> Self {
+        Self {
+            amplitude: e_ini * (1.0 - r * r) / (2.0 * b * n * PI.sqrt()),
+            n,
+            theta_i: WINDOW * n / 2f64.sqrt(),
+            sign,
+            e_ini,
+            b,
+        }
+    }
+
     /// The impact force `F_i(θ)` (Eq. 4.32, positive).
     pub fn force(&self, theta: f64) -> f64 {
         let x = theta / self.n;
@@ -121,14 +135,7 @@ impl ImpactRockingParams {
         let loss = e_ini * (1.0 - r * r);
         let m_t = self.m_r + self.m_b;
         let n = loss / (2.0 * self.b * PI.sqrt() * (0.5 * m_t * self.g + self.cp * omega.abs()));
-        (n > 0.0).then(|| ImpactPhase {
-            amplitude: loss / (2.0 * self.b * n * PI.sqrt()),
-            n,
-            theta_i: WINDOW * n / 2f64.sqrt(),
-            sign: omega.signum(),
-            e_ini,
-            b: self.b,
-        })
+        (n > 0.0).then(|| ImpactPhase::new(e_ini, r, n, self.b, omega.signum()))
     }
 
     /// The impact that starts at `(theta, omega)` if all conditions of Eq. 4.34 hold:
