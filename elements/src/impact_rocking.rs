@@ -25,9 +25,9 @@ pub struct ImpactRockingParams {
     /// Height of the rocking component (total height for a column-foundation system, half
     /// height for a rectangular block), `h > 0`.
     pub h: f64,
-    /// Restitution factor of impacts on the right pivot (`+x` corner), in `[0, 1]`.
+    /// Restitution factor of impacts on the right pivot (`+x` corner), in `(0, 1]`.
     pub r_er: f64,
-    /// Restitution factor of impacts on the left pivot (`-x` corner), in `[0, 1]`.
+    /// Restitution factor of impacts on the left pivot (`-x` corner), in `(0, 1]`.
     pub r_el: f64,
     /// Proportionality constant `C_p` of the peak impact force to `|θ̇_i|` (Eq. 4.33), `>= 0`.
     pub cp: f64,
@@ -98,8 +98,8 @@ impl ImpactRockingParams {
         non_negative(NAME, "thetadot_min", self.thetadot_min)?;
         positive(NAME, "g", self.g)?;
         for (name, r) in [("r_er", self.r_er), ("r_el", self.r_el)] {
-            if !(0.0..=1.0).contains(&r) {
-                return Err(invalid(NAME, format!("`{name}` = {r} must lie in [0, 1]")));
+            if !(r > 0.0 && r <= 1.0) {
+                return Err(invalid(NAME, format!("`{name}` = {r} must lie in (0, 1]")));
             }
         }
         Ok(())

@@ -7,6 +7,7 @@ mod fig4_16;
 mod fig4_19;
 mod fig4_19_runs;
 mod fig4_29;
+mod fig4_30;
 mod fig4_33;
 mod fig4_36;
 mod fig4_43;
@@ -31,6 +32,8 @@ pub fn all() -> Vec<Entry> {
         fig4_19::entry("fig4.24"),
         fig4_19::entry("fig4.25"),
         fig4_29::entry(),
+        fig4_30::entry("fig4.30"),
+        fig4_30::entry("fig4.31"),
         fig4_33::entry(),
         fig4_36::entry(),
         fig4_43::entry(),

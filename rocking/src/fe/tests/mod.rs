@@ -5,6 +5,7 @@
 mod common;
 mod drb;
 mod impact;
+mod pier;
 mod sm;
 
 /// Largest |a_i - b_i| over the common length.

@@ -1,0 +1,87 @@
+//! The pier builders (SM, DRB, augmented DRB of the Chen 2017 pier): gravity-stage closed
+//! forms and typed errors.
+
+use crate::fe::{FeError, HalfSpace, ImpactRockingColumn, PierModel, RockingPier};
+use seisfe_elements::ImpactRockingParams;
+use seisfe_motions::G;
+
+/// Settlement of the base node after gravity: the weight `(m + m_b) g` on the fiber
+/// contact `E_f · 2b · 2l` (DRB), plus the slab on the Gazetas vertical spring (augmented).
+#[test]
+fn gravity_settlement_matches_contact_and_footing_springs() {
+    let pier = RockingPier::chen2017();
+    let w = (pier.m + pier.m_b) * G;
+    let contact = pier.e_f * 2.0 * pier.b * 2.0 * pier.l;
+    let drb = pier.build(PierModel::Drb).unwrap();
+    let v = drb.domain.node_disp(drb.base, 1).unwrap();
+    assert!((v / (-w / contact) - 1.0).abs() < 1e-9, "{v}");
+    let soil = HalfSpace::new(2.5, 1000.0, 0.3).unwrap();
+    let kv = soil.rectangular(pier.b, pier.l).unwrap().k_v;
+    let aug = pier.build(PierModel::AugmentedDrb(soil)).unwrap();
+    let v = aug.domain.node_disp(aug.base, 1).unwrap();
+    let expected = -w / contact - w / kv;
+    assert!((v / expected - 1.0).abs() < 1e-9, "{v} vs {expected}");
+    // SM: base translations fixed, no rotation under centred gravity
+    let sm = pier.build(PierModel::Sm).unwrap();
+    assert_eq!(sm.domain.node_disp(sm.base, 1).unwrap(), 0.0);
+    assert!(sm.domain.node_disp(sm.base, 2).unwrap().abs() < 1e-14);
+}
+
+/// Axial shortening of the column under the deck weight: `m g H / (E_b A)` with
+/// `E_b = m (2 π f)² H³ / (3 I)`, `A = π r²`, `I = π r⁴ / 4` (Section 4.3.2(4)).
+#[test]
+fn column_shortening_matches_the_section_of_fig_4_27() {
+    let pier = RockingPier::chen2017();
+    let m = pier.build(PierModel::Drb).unwrap();
+    let (vb, vt) = (
+        m.domain.node_disp(m.base, 1).unwrap(),
+        m.domain.node_disp(m.top, 1).unwrap(),
+    );
+    let pi = std::f64::consts::PI;
+    let (r, h) = (pier.r_c, pier.height);
+    let k = pier.m * (2.0 * pi * pier.freq).powi(2);
+    let eb = k * h.powi(3) / (3.0 * pi * r.powi(4) / 4.0);
+    let expected = -pier.m * G * h / (eb * pi * r * r);
+    assert!(
+        ((vt - vb) / expected - 1.0).abs() < 1e-6,
+        "{} vs {expected}",
+        vt - vb
+    );
+}
+
+#[test]
+fn bad_pier_and_zero_restitution_are_typed_errors() {
+    let bad = RockingPier {
+        b: -1.0,
+        ..RockingPier::chen2017()
+    };
+    assert!(matches!(
+        bad.build(PierModel::Drb),
+        Err(FeError::BadParameter {
+            model: "RockingPier",
+            name: "b",
+            ..
+        })
+    ));
+    let bad = RockingPier {
+        n_fibers: 1,
+        ..RockingPier::chen2017()
+    };
+    assert!(bad.build(PierModel::Drb).is_err());
+    // restitution outside (0, 1] (issue item 10), on either pivot
+    for (r_er, r_el) in [(0.0, 0.75), (0.75, 1.01), (f64::NAN, 0.5)] {
+        let col = ImpactRockingColumn::new(ImpactRockingParams {
+            m_b: 0.0,
+            m_r: 10.0,
+            b: 1.7,
+            h: 6.8,
+            r_er,
+            r_el,
+            cp: 1300.0,
+            thetadot_min: 0.01,
+            g: G,
+        });
+        let e = col.build().unwrap_err();
+        assert!(format!("{e}").contains("ZeroLengthImpactRocking"), "{e}");
+    }
+}
