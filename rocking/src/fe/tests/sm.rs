@@ -46,3 +46,29 @@ fn sm_matches_opensees_over_the_whole_history_and_housner_peak() {
     eprintln!("SM peak vs Housner {:+.2} %", 100.0 * rel);
     assert!(rel.abs() < 0.06);
 }
+
+/// Mirror symmetry (issue item 9): reversing the ground motion mirrors the SM's response.
+#[test]
+fn reversed_pulse_mirrors_the_sm_response() {
+    let block = RigidBlock::new(1.0, 4.0).unwrap();
+    let sm = SpringModel::new(block, 40.0).unwrap();
+    let run = |ap: f64| {
+        sm.build()
+            .unwrap()
+            .run(
+                Box::new(TrigSeries::new(0.0, 1.0, 1.0, ap).unwrap()),
+                &TransientOptions::new(1e-3, 3.0),
+            )
+            .unwrap()
+    };
+    let (a, b) = (run(0.45 * G), run(-0.45 * G));
+    let p = peak(&a.theta);
+    assert!(p > 0.1 * block.slenderness(), "no rocking: {p}");
+    let d = a
+        .theta
+        .iter()
+        .zip(&b.theta)
+        .map(|(x, y)| (x + y).abs())
+        .fold(0.0, f64::max);
+    assert!(d < 1e-9 * p, "mirror defect {d} vs peak {p}");
+}
