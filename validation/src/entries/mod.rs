@@ -6,7 +6,12 @@ mod fig2_4;
 mod fig2_9;
 mod fig4_13;
 mod fig4_15;
+mod fig4_16;
+mod fig4_19;
+mod fig4_19_runs;
 mod fig4_29;
+mod fig4_30;
+mod fig4_33;
 mod fig4_36;
 mod fig4_43;
 mod fig5_2;
@@ -30,7 +35,17 @@ pub fn all() -> Vec<Entry> {
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),
+        fig4_16::entry(),
+        fig4_19::entry("fig4.19"),
+        fig4_19::entry("fig4.20"),
+        fig4_19::entry("fig4.21"),
+        fig4_19::entry("fig4.22"),
+        fig4_19::entry("fig4.24"),
+        fig4_19::entry("fig4.25"),
         fig4_29::entry(),
+        fig4_30::entry("fig4.30"),
+        fig4_30::entry("fig4.31"),
+        fig4_33::entry(),
         fig4_36::entry(),
         fig4_43::entry(),
         fig4_43::entry_cdf(),
