@@ -8,7 +8,7 @@
 //! Vulkan (Mesa llvmpipe: packages `mesa-vulkan-drivers` and `libvulkan1`), else the CPU.
 //!
 //! In f64 the shader computes sin and cos itself (`shaders/trig_f64.wgsl`: Cody-Waite
-//! reduction and Taylor kernels from + - * only), since f64 transcendental builtins are
+//! reduction and polynomial kernels from + - * only), since f64 transcendental builtins are
 //! missing or wrong on some drivers (llvmpipe); every device is self-tested against the
 //! CPU when it is opened.
 //!
@@ -35,6 +35,7 @@ mod motions;
 mod options;
 mod result;
 mod scheme;
+mod trig;
 pub mod wgpu;
 
 pub use backend::{Backend, Cpu, EnsembleBackend, Precision, Selection};

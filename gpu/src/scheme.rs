@@ -1,12 +1,23 @@
 //! The fixed-step scheme of [`crate::Ensemble`] for one system, in Rust: the CPU backend
 //! and the reference the WGSL kernel (`shaders/ensemble.wgsl`) mirrors step by step.
-//! The physics is the rocking crate's: Eq. 4.3 through
-//! [`seisfe_rocking::rigid::physics::rigid_block_accel`], uplift side through
+//! The physics is the rocking crate's: Eq. 4.3 as
+//! [`seisfe_rocking::rigid::physics::rigid_block_accel`] (evaluated with the shader's
+//! sin and cos, [`block_accel`]), uplift side through
 //! [`seisfe_rocking::rigid::physics::uplift_side`].
 
 use crate::ensemble::Ensemble;
-use crate::motions::MotionSet;
-use seisfe_rocking::rigid::physics::{rigid_block_accel, uplift_side};
+use crate::trig::sin_cos;
+use seisfe_rocking::rigid::physics::uplift_side;
+
+/// Eq. 4.3, `θ'' = -p² [sin(α s - θ) + (ü_g / g) cos(α s - θ)]`, term for term as
+/// [`seisfe_rocking::rigid::physics::rigid_block_accel`] but with [`sin_cos`] and `ü_g / g`
+/// as `ü_g · (1/g)`, so that both backends do the same operations (tested against the
+/// rocking crate's function).
+#[inline(always)]
+pub(crate) fn block_accel(p: f64, alpha: f64, g_inv: f64, side: f64, theta: f64, ag: f64) -> f64 {
+    let (s, c) = sin_cos(alpha * side - theta);
+    -p * p * (s + ag * g_inv * c)
+}
 
 /// Rotation and angular velocity.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,7 +97,8 @@ pub(crate) struct Globals {
 /// One RK4 step's context: the block, its pivot, the linear ground acceleration.
 struct Piece<'a> {
     b: &'a Block,
-    g: f64,
+    /// 1 / g.
+    g_inv: f64,
     side: f64,
     a_l: f64,
     a_r: f64,
@@ -101,7 +113,7 @@ impl Piece<'_> {
     fn f(&self, y: Y, ag: f64) -> Y {
         Y {
             th: y.om,
-            om: rigid_block_accel(self.b.p, self.b.alpha, self.g, self.side, y.th, ag),
+            om: block_accel(self.b.p, self.b.alpha, self.g_inv, self.side, y.th, ag),
         }
     }
 
@@ -184,11 +196,11 @@ impl SysState {
 
     /// One RK4 step of size `gl.h` from `t0` with ground acceleration linear from `a_l`
     /// to `a_r`, with its uplift, impacts, overturning and peak.
-    fn substep(&mut self, b: &Block, gl: &Globals, t0: f64, a_l: f64, a_r: f64) {
+    pub(crate) fn substep(&mut self, b: &Block, gl: &Globals, t0: f64, a_l: f64, a_r: f64) {
         let h = gl.h;
         let mut pc = Piece {
             b,
-            g: gl.g,
+            g_inv: 1.0 / gl.g,
             side: self.side,
             a_l,
             a_r,
@@ -272,24 +284,6 @@ impl SysState {
             return;
         }
     }
-
-    /// Motion step `k` (all its substeps) for a block under `samples`.
-    pub fn motion_step(&mut self, b: &Block, gl: &Globals, samples: &[f64], k: usize) {
-        if self.overturned {
-            return;
-        }
-        let (a0, a1) = MotionSet::step_bounds(samples, k);
-        let n = f64::from(gl.substeps);
-        for j in 0..gl.substeps {
-            let fl = f64::from(j) / n;
-            let fr = f64::from(j + 1) / n;
-            let t0 = k as f64 * gl.dt + f64::from(j) * gl.h;
-            self.substep(b, gl, t0, a0 + (a1 - a0) * fl, a0 + (a1 - a0) * fr);
-            if self.overturned {
-                return;
-            }
-        }
-    }
 }
 
 impl Ensemble {
@@ -313,5 +307,30 @@ impl Ensemble {
             uplift: self.uplift[i],
             overturn: self.overturn_angle[i],
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::block_accel;
+    use seisfe_rocking::rigid::physics::rigid_block_accel;
+
+    #[test]
+    fn eq_4_3_is_the_rocking_crates() {
+        let mut worst: f64 = 0.0;
+        for i in 0..2000 {
+            let x = i as f64 / 2000.0;
+            let (p, alpha, side) = (
+                1.0 + 3.0 * x,
+                0.05 + 0.3 * x,
+                if i % 2 == 0 { 1.0 } else { -1.0 },
+            );
+            let theta = side * alpha * (1.3 * x - 0.2);
+            let ag = 9.81 * (0.7 - 1.4 * ((7.0 * x) % 1.0));
+            let want = rigid_block_accel(p, alpha, 9.81, side, theta, ag);
+            let got = block_accel(p, alpha, 1.0 / 9.81, side, theta, ag);
+            worst = worst.max((got - want).abs() / (p * p));
+        }
+        assert!(worst < 1e-15, "{worst:e}");
     }
 }

@@ -28,7 +28,7 @@ fn compare(a: &EnsembleResult, b: &EnsembleResult) -> (f64, usize) {
 fn cpu_and_wgpu_agree_to_rounding_in_f64() {
     let Some(gpu) = common::device() else { return };
     assert_eq!(gpu.precision(), Precision::F64, "{}", gpu.describe());
-    let e = pulse_ensemble(3000, 7);
+    let e = pulse_ensemble(10_000, 7);
     let c = Cpu::new().run(&e).unwrap();
     let g = gpu.run(&e).unwrap();
     let (worst, flags) = compare(&c, &g);
@@ -42,7 +42,7 @@ fn cpu_and_wgpu_agree_to_rounding_in_f64() {
     assert!(worst < 1e-9, "peak differs by {worst:e}");
     assert_eq!(flags, 0);
     // the sample mixes overturning and surviving blocks
-    assert!(overturned > 300 && overturned < 2700, "{overturned}");
+    assert!(overturned > 1000 && overturned < 9000, "{overturned}");
     for i in 0..e.len() {
         assert!((c.peak_time[i] - g.peak_time[i]).abs() < 1e-9, "system {i}");
         if c.overturned[i] {

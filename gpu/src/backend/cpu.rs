@@ -1,10 +1,11 @@
 //! The CPU backend: the scheme of [`crate::scheme`] in Rust, rayon across systems.
 
+use super::lanes::{Chunk, LANES};
 use super::{EnsembleBackend, Precision};
 use crate::ensemble::Ensemble;
 use crate::error::EnsembleError;
 use crate::result::{EnsembleResult, History};
-use crate::scheme::SysState;
+use crate::scheme::{Globals, SysState, Y};
 use rayon::prelude::*;
 
 /// Integrates the systems in parallel with rayon, f64, the rocking crate's physics
@@ -32,33 +33,55 @@ impl Cpu {
     fn integrate(e: &Ensemble) -> EnsembleResult {
         let gl = e.globals();
         let every = e.options.history.as_ref().map_or(usize::MAX, |h| h.every);
-        let per_system = (0..e.len())
+        let chunks: Vec<usize> = (0..e.len()).step_by(LANES).collect();
+        let arch = pulp::Arch::new();
+        let per_chunk = chunks
             .into_par_iter()
-            .map(|i| {
-                let b = e.block(i);
-                let samples = e.motions.samples(e.motion[i]).unwrap_or(&[]);
-                let mut st = SysState::initial(e.theta0[i], e.omega0[i]);
-                let keep = e.history_slot[i].is_some();
-                let mut hist = Vec::with_capacity(if keep { e.history_len() } else { 0 });
-                if keep {
-                    hist.push(st.y);
-                }
-                for k in 0..e.n_steps {
-                    st.motion_step(&b, &gl, samples, k);
-                    if keep && (k + 1) % every == 0 {
-                        hist.push(st.y);
-                    }
-                }
-                (st, hist)
+            .map(|first| {
+                let count = LANES.min(e.len() - first);
+                let mut c = Chunk::new(e, first, count);
+                let kept: Vec<usize> = (0..count)
+                    .filter(|&i| e.history_slot[c.system(i)].is_some())
+                    .collect();
+                let mut hist: Vec<Vec<Y>> = kept
+                    .iter()
+                    .map(|&i| {
+                        let mut v = Vec::with_capacity(e.history_len());
+                        v.push(c.state(i).y);
+                        v
+                    })
+                    .collect();
+                // compiled for the best instruction set of the machine (AVX2 + FMA where
+                // present; Rust never fuses a * b + c, so the numbers do not change)
+                arch.dispatch(Steps {
+                    chunk: &mut c,
+                    gl: &gl,
+                    n_steps: e.n_steps,
+                    every,
+                    kept: &kept,
+                    hist: &mut hist,
+                });
+                let states: Vec<SysState> = (0..count).map(|i| c.state(i)).collect();
+                let hist: Vec<(usize, Vec<Y>)> =
+                    kept.iter().map(|&i| c.system(i)).zip(hist).collect();
+                (states, hist)
             })
             .collect::<Vec<_>>();
+        let mut per_system: Vec<SysState> = Vec::with_capacity(e.len());
+        let mut kept: Vec<Option<Vec<Y>>> = vec![None; e.len()];
+        for (states, hist) in per_chunk {
+            per_system.extend(states);
+            for (s, v) in hist {
+                kept[s] = Some(v);
+            }
+        }
         let histories = e
             .options
             .history
             .iter()
             .flat_map(|h| h.systems.iter().map(move |&s| (s, h.every)))
             .map(|(s, every)| {
-                let samples = &per_system[s].1;
+                let samples = kept[s].as_deref().unwrap_or(&[]);
                 History {
                     system: s,
                     t: (0..samples.len())
@@ -69,20 +92,50 @@ impl Cpu {
                 }
             })
             .collect();
-        let st = |f: fn(&SysState) -> f64| per_system.iter().map(|(s, _)| f(s)).collect();
+        let st = |f: fn(&SysState) -> f64| per_system.iter().map(f).collect();
         EnsembleResult {
             peak: st(|s| s.peak),
             peak_time: st(|s| s.peak_time),
-            overturned: per_system.iter().map(|(s, _)| s.overturned).collect(),
+            overturned: per_system.iter().map(|s| s.overturned).collect(),
             overturn_time: st(|s| s.overturn_time),
-            impacts: per_system.iter().map(|(s, _)| s.impacts).collect(),
+            impacts: per_system.iter().map(|s| s.impacts).collect(),
             final_theta: st(|s| s.y.th),
             final_omega: st(|s| s.y.om),
-            final_at_rest: per_system.iter().map(|(s, _)| s.side == 0.0).collect(),
+            final_at_rest: per_system.iter().map(|s| s.side == 0.0).collect(),
             alpha: e.alpha.clone(),
             histories,
             backend: String::new(),
             precision: Precision::F64,
+        }
+    }
+}
+
+/// All motion steps of one chunk, with the history samples of its recorded lanes.
+struct Steps<'a, 'e> {
+    chunk: &'a mut Chunk<'e>,
+    gl: &'a Globals,
+    n_steps: usize,
+    every: usize,
+    kept: &'a [usize],
+    hist: &'a mut [Vec<Y>],
+}
+
+impl pulp::WithSimd for Steps<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let c = self.chunk;
+        for k in 0..self.n_steps {
+            if c.all_dead() && self.kept.is_empty() {
+                break;
+            }
+            c.motion_step(self.gl, k);
+            if (k + 1) % self.every == 0 {
+                for (v, &i) in self.hist.iter_mut().zip(self.kept) {
+                    v.push(c.state(i).y);
+                }
+            }
         }
     }
 }

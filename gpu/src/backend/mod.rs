@@ -3,6 +3,7 @@
 
 mod auto;
 mod cpu;
+mod lanes;
 
 pub use auto::{Backend, Selection};
 pub use cpu::Cpu;

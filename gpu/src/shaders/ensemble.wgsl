@@ -45,7 +45,7 @@ struct Y {
 // The current piece: block constants, pivot, linear ground acceleration.
 var<private> bp: real;
 var<private> balpha: real;
-var<private> gg: real;
+var<private> ginv: real; // 1 / g
 var<private> side: real;
 var<private> a_l: real;
 var<private> a_r: real;
@@ -66,7 +66,7 @@ fn ag(tau: real) -> real {
 // Eq. 4.3, as seisfe_rocking::rigid::physics::rigid_block_accel.
 fn f(v: Y, a: real) -> Y {
     let arg = balpha * side - v.th;
-    return Y(v.om, -bp * bp * (rsin(arg) + a / gg * rcos(arg)));
+    return Y(v.om, -bp * bp * (rsin(arg) + a * ginv * rcos(arg)));
 }
 
 fn rk4(v: Y, tau: real, hh: real) -> Y {
@@ -220,7 +220,7 @@ fn ensemble(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let dt = globals[0];
     hsub = globals[1];
-    gg = globals[2];
+    ginv = 1.0 / globals[2];
     let rest_velocity = globals[3];
     bp = sys_real[8u * i];
     balpha = sys_real[8u * i + 1u];

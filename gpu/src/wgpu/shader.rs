@@ -11,22 +11,20 @@ const ENSEMBLE: &str = include_str!("../shaders/ensemble.wgsl");
 /// Which sin and cos a shader uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Trig {
-    /// This crate's: in f64, argument reduction and Taylor kernels built from + - * only
+    /// This crate's: in f64, argument reduction and polynomial kernels built from + - * only
     /// (`shaders/trig_f64.wgsl`); in f32, the builtins.
     Ours,
     /// The adapter's own `sin` and `cos` builtins in the shader's precision.
     Builtin,
 }
 
-/// `(-1)^k / n!` for the Taylor kernels, as WGSL constants `NAME_k`.
-fn taylor_constants(name: &str, first: u32, count: u32, odd: bool) -> String {
-    (first..first + count)
-        .map(|k| {
-            let n = 2 * k + u32::from(odd);
-            let factorial: f64 = (1..=n).map(f64::from).product();
-            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
-            format!("const {name}_{k}: f64 = {:e};\n", sign / factorial)
-        })
+/// The polynomial coefficients `values` (of [`crate::trig`], shared with the CPU backend) as
+/// WGSL constants `NAME_first`, `NAME_first+1`, ...
+fn poly_constants(name: &str, first: u32, values: &[f64]) -> String {
+    values
+        .iter()
+        .zip(first..)
+        .map(|(v, k)| format!("const {name}_{k}: f64 = {v:e};\n"))
         .collect()
 }
 
@@ -34,8 +32,8 @@ fn header(precision: Precision, trig: Trig) -> String {
     match (precision, trig) {
         (Precision::F64, Trig::Ours) => format!(
             "alias real = f64;\n{}{}{TRIG_F64}\n",
-            taylor_constants("SIN", 1, 8, true),
-            taylor_constants("COS", 2, 8, false)
+            poly_constants("SIN", 1, &crate::trig::SIN),
+            poly_constants("COS", 2, &crate::trig::COS)
         ),
         (Precision::F64, Trig::Builtin) => format!("alias real = f64;\n{TRIG_BUILTIN}\n"),
         (Precision::F32, _) => format!("alias real = f32;\n{TRIG_BUILTIN}\n"),
@@ -57,17 +55,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn taylor_coefficients_are_inverse_factorials() {
-        let s = taylor_constants("SIN", 1, 2, true);
-        assert_eq!(
-            s,
-            format!(
-                "const SIN_1: f64 = {:e};\nconst SIN_2: f64 = {:e};\n",
-                -1.0 / 6.0,
-                1.0 / 120.0
-            )
-        );
-        let c = taylor_constants("COS", 2, 1, false);
-        assert_eq!(c, format!("const COS_2: f64 = {:e};\n", 1.0 / 24.0));
+    fn shader_constants_are_the_cpu_coefficients_exactly() {
+        let s = poly_constants("SIN", 1, &crate::trig::SIN);
+        let parsed: Vec<f64> = s
+            .lines()
+            .map(|l| {
+                l.trim_end_matches(';')
+                    .rsplit(' ')
+                    .next()
+                    .unwrap()
+                    .parse()
+                    .unwrap()
+            })
+            .collect();
+        assert_eq!(parsed, crate::trig::SIN);
+        assert!(s.starts_with("const SIN_1: f64 = ") && s.contains("const SIN_6: f64 = "));
+        let c = poly_constants("COS", 2, &crate::trig::COS);
+        assert!(c.starts_with("const COS_2: f64 = ") && c.contains("const COS_7: f64 = "));
     }
 }
