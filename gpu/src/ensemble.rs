@@ -54,7 +54,7 @@ fn bad(system: usize, name: &'static str, value: f64, reason: &'static str) -> E
     }
 }
 
-fn check_options(o: &EnsembleOptions) -> Result<(), EnsembleError> {
+pub(crate) fn check_options(o: &EnsembleOptions) -> Result<(), EnsembleError> {
     let opt = |name, value: f64, reason| EnsembleError::BadOption {
         name,
         value,

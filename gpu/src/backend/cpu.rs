@@ -30,6 +30,25 @@ impl Cpu {
         }
     }
 
+    /// Runs `f` on this backend's threads (rayon's global pool or a pool of `threads`).
+    pub(crate) fn in_pool<R: Send>(
+        &self,
+        f: impl FnOnce() -> R + Send,
+    ) -> Result<R, EnsembleError> {
+        match self.threads {
+            None => Ok(f()),
+            Some(n) => Ok(rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|_| EnsembleError::BadOption {
+                    name: "threads",
+                    value: n as f64,
+                    reason: "a rayon thread pool of this size could not be built",
+                })?
+                .install(f)),
+        }
+    }
+
     fn integrate(e: &Ensemble) -> EnsembleResult {
         let gl = e.globals();
         let every = e.options.history.as_ref().map_or(usize::MAX, |h| h.every);
@@ -153,18 +172,7 @@ impl EnsembleBackend for Cpu {
     }
 
     fn run(&self, ensemble: &Ensemble) -> Result<EnsembleResult, EnsembleError> {
-        let mut result = match self.threads {
-            None => Self::integrate(ensemble),
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|_| EnsembleError::BadOption {
-                    name: "threads",
-                    value: n as f64,
-                    reason: "a rayon thread pool of this size could not be built",
-                })?
-                .install(|| Self::integrate(ensemble)),
-        };
+        let mut result = self.in_pool(|| Self::integrate(ensemble))?;
         result.backend = self.describe();
         Ok(result)
     }

@@ -1,0 +1,120 @@
+//! Rigid-block ensembles (seisfe-gpu): systems x steps per second under a recorded motion
+//! (Kobe 1995, Takatori 090, dt = 0.01 s, from t = 3 s on) at N = 1e3 .. 1e6, on the Cpu
+//! backend with 1 and 2 threads, on wgpu (whatever adapter `Wgpu::new` opens: llvmpipe
+//! where there is no GPU; skipped without one), and, in the same run, the serial adaptive
+//! event-driven solver of the rocking crate on the first systems of the same ensemble
+//! (its throughput in block-steps per second scales to any N). Figures: benches/README.md,
+//! "GPU ensembles".
+//!
+//! `cargo bench -p seisfe-benches --bench ensemble`
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use seisfe::motions::{data::data_path, read_record, GroundMotion, Units};
+use seisfe::rocking::rigid::{rock, BlockState, RigidBlock};
+use seisfe::rocking::RockingOptions;
+use seisfe_gpu::{BlockSpec, Cpu, Ensemble, EnsembleBackend, EnsembleOptions, MotionSet, Wgpu};
+use std::time::Duration;
+
+/// Motion steps per run: 10 s of the record (its strong part) for N <= 1e4, shorter
+/// windows above (2 s, 0.2 s) so that one run stays at 2e7 block-steps at most.
+fn steps(n: usize) -> usize {
+    (20_000_000 / n).clamp(20, 1000)
+}
+
+/// Systems of the serial adaptive reference (its time scales linearly with N).
+const SERIAL: usize = 20;
+
+/// N blocks, b = 0.4..0.8 m, h = 3.5..1.5 m (alpha 0.11-0.49), Housner restitution.
+fn blocks(n: usize) -> Vec<BlockSpec> {
+    (0..n)
+        .map(|i| {
+            let f = i as f64 / n as f64;
+            BlockSpec::from_dimensions(0.4 + 0.4 * f, 1.5 + 2.0 * (1.0 - f), 0)
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let Ok(path) = data_path("ground_motions/RSN1120_KOBE_TAK090.AT2") else {
+        eprintln!("SKIPPED: RSN1120_KOBE_TAK090.AT2 not in the data directory");
+        return;
+    };
+    let full = read_record(path).expect("readable record");
+    let skip = (3.0 / full.dt()) as usize;
+    let record = GroundMotion::new(
+        full.dt(),
+        full.accelerations_si()[skip..].to_vec(),
+        Units::MetersPerSecondSquared,
+    )
+    .expect("record");
+    let mut motions = MotionSet::new(record.dt()).expect("dt");
+    motions.add_record(&record).expect("record");
+    let mut backends: Vec<(String, Box<dyn EnsembleBackend>)> = vec![
+        ("cpu-1t".into(), Box::new(Cpu::with_threads(1))),
+        ("cpu-2t".into(), Box::new(Cpu::with_threads(2))),
+    ];
+    match Wgpu::new() {
+        Ok(w) => {
+            eprintln!("wgpu backend: {}", w.describe());
+            backends.push(("wgpu".into(), Box::new(w)));
+        }
+        Err(e) => eprintln!("no GPU adapter, wgpu skipped: {e}"),
+    }
+    let mut group = c.benchmark_group("rigid_block_kobe_tak090");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    for n in [1_000usize, 10_000, 100_000, 1_000_000] {
+        let options = EnsembleOptions {
+            t_end: Some(steps(n) as f64 * motions.dt()),
+            ..Default::default()
+        };
+        let e = Ensemble::new(&blocks(n), motions.clone(), options).expect("valid ensemble");
+        let r = Cpu::new().run(&e).expect("run");
+        let over = r.overturned.iter().filter(|&&o| o).count();
+        let rest = r.final_at_rest.iter().filter(|&&o| o).count();
+        let impacts: u64 = r.impacts.iter().map(|&i| u64::from(i)).sum();
+        eprintln!(
+            "N = {n}: {} steps, {over} overturned, {rest} at rest at the end, {:.2} impacts per block",
+            e.n_steps(),
+            impacts as f64 / n as f64
+        );
+        group.throughput(Throughput::Elements((n * e.n_steps()) as u64));
+        for (name, backend) in &backends {
+            group.bench_with_input(BenchmarkId::new(name.as_str(), n), &e, |b, e| {
+                b.iter(|| backend.run(e).expect("run"))
+            });
+        }
+        // the serial adaptive solver on the first SERIAL systems of the same ensemble
+        let t_end = e.n_steps() as f64 * motions.dt();
+        let gm = motions.ground_motion(0).expect("motion");
+        let opts = {
+            let mut o = RockingOptions::new(t_end).with_record_breakpoints(&gm);
+            o.output_dt = motions.dt();
+            o
+        };
+        let serial: Vec<RigidBlock> = blocks(n)
+            .iter()
+            .step_by(n / SERIAL)
+            .map(|b| {
+                let size = 3.0 * seisfe::motions::G / (4.0 * b.p * b.p);
+                RigidBlock::from_size_slenderness(size, b.alpha)
+                    .and_then(|k| k.with_restitution(b.restitution))
+                    .expect("block")
+            })
+            .collect();
+        group.throughput(Throughput::Elements((serial.len() * e.n_steps()) as u64));
+        group.bench_with_input(BenchmarkId::new("adaptive-serial", n), &serial, |b, s| {
+            b.iter(|| {
+                for block in s {
+                    rock(block, &gm, &BlockState::at_rest(0.0), &opts).expect("rock");
+                }
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
