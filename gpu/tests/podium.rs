@@ -65,6 +65,7 @@ fn podium_ensemble_matches_the_event_driven_solver_under_pulses() {
             band_fraction: 1e-3,
             x: 2 * i,
             y: Some(2 * i + 1),
+            scale: 1.0,
         });
     }
     let options = EnsembleOptions {
@@ -103,6 +104,7 @@ fn bad_podium_input_is_a_typed_error() {
         band_fraction: 1e-3,
         x: 0,
         y: None,
+        scale: 1.0,
     };
     let opts = EnsembleOptions::default;
     assert!(matches!(
@@ -165,6 +167,7 @@ fn podium_ensemble_matches_the_event_driven_solver_under_a_recorded_pair() {
             band_fraction: 1e-3,
             x: 2 * i,
             y: Some(2 * i + 1),
+            scale: 1.0,
         });
     }
     let options = EnsembleOptions {

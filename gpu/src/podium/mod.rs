@@ -14,8 +14,8 @@ use scheme::{Consts, Ground, PodiumState};
 use seisfe_rocking::podium::{podium_velocity_ratio, slab_displacement, Podium};
 
 /// One podium of an ensemble: geometry and mass ratio, the band of Eq. 4.41 as a fraction
-/// of α, and the indices of its x and y ground motions (`None`: no motion in y). Starts at
-/// rest.
+/// of α, the indices of its x and y ground motions (`None`: no motion in y) and a factor on
+/// both. Starts at rest.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PodiumSpec {
     /// The podium (b, h, γ, g).
@@ -26,6 +26,9 @@ pub struct PodiumSpec {
     pub x: usize,
     /// Motion in y, if any.
     pub y: Option<usize>,
+    /// Factor on both ground motions (finite), so that scaled copies of a record share
+    /// its samples.
+    pub scale: f64,
 }
 
 /// A validated batch of podiums and their motions.
@@ -95,6 +98,9 @@ impl PodiumEnsemble {
             }
             if !(p.gamma >= 0.0 && p.gamma.is_finite()) {
                 return Err(bad(i, "gamma", p.gamma, "must be non-negative and finite"));
+            }
+            if !s.scale.is_finite() {
+                return Err(bad(i, "scale", s.scale, "must be finite"));
             }
             if !(s.band_fraction > 0.0 && s.band_fraction < 1.0) {
                 return Err(bad(
@@ -169,8 +175,9 @@ impl PodiumEnsemble {
         let h = dt / f64::from(n);
         let mut st = PodiumState::at_rest();
         for k in 0..self.n_steps {
-            let (x0, x1) = MotionSet::step_bounds(xs, k);
-            let (y0, y1) = MotionSet::step_bounds(ys, k);
+            let scaled = |(a, b): (f64, f64)| (s.scale * a, s.scale * b);
+            let (x0, x1) = scaled(MotionSet::step_bounds(xs, k));
+            let (y0, y1) = scaled(MotionSet::step_bounds(ys, k));
             for j in 0..n {
                 let fl = f64::from(j) / f64::from(n);
                 let fr = f64::from(j + 1) / f64::from(n);

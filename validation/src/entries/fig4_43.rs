@@ -10,16 +10,16 @@
 //! overturn get the dissertation's 315 mm restrainer bound, runs that never uplift have no
 //! (positive) demand and are left out of the fit. Status `substitute`.
 
-use super::eq4_10::{err, Quiet};
+use super::eq4_10::err;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::motions::data::data_path;
-use seisfe::motions::{read_record, Excitation, GroundMotion};
-use seisfe::rocking::podium::{podium_ensemble, Podium, PodiumRun};
+use seisfe::motions::{read_record, GroundMotion};
+use seisfe::rocking::podium::Podium;
 use seisfe::rocking::psdm::{
     bootstrap_demand_model, empirical_cdf, fit_demand_model, DemandModel, SplitMix64,
 };
-use seisfe::rocking::{Overturn, RockingOptions};
+use seisfe_gpu::{Cpu, EnsembleBackend, EnsembleOptions, MotionSet, PodiumEnsemble, PodiumSpec};
 use serde_json::json;
 use std::sync::OnceLock;
 
@@ -52,7 +52,13 @@ const GAMMA: f64 = 3.214;
 /// `f_r = frac(0.618 r)` spreading the PGAs continuously over [K0, K0 + K_SPAN]. The
 /// unscaled records (0.08-1.5 g) mostly overturn this 1 m podium or leave it at rest;
 /// above about twice the uplift acceleration most runs overturn.
-const N_SCALES: usize = 4;
+const N_SCALES: usize = 14;
+/// Scale factors per record in the quick form.
+const QUICK_SCALES: usize = 4;
+/// Common time step of the ensemble (s): the finest of the shared records.
+const DT: f64 = 0.005;
+/// Band of Eq. 4.41 as a fraction of α.
+const BAND: f64 = 1e-3;
 const K0: f64 = 1.0;
 const K_SPAN: f64 = 0.8;
 /// Restrainer bound on the displacement (m), assigned to overturned runs as in the text.
@@ -60,6 +66,7 @@ const RESTRAINER: f64 = 0.315;
 /// Free time after each record (s).
 const FREE: f64 = 5.0;
 /// Records of the quick form (5 records x 4 scales = 20 runs): the shortest ones.
+/// The full form: every record x 14 scales (over 800 runs).
 const QUICK_RECORDS: usize = 5;
 const RESAMPLES: usize = 400;
 
@@ -79,8 +86,10 @@ struct Suite {
     samples: Vec<Sample>,
     records: Vec<String>,
     skipped: Vec<String>,
-    /// Runs whose integration failed (left out, reported).
-    failed: Vec<String>,
+    /// The ensemble that ran the suite.
+    ensemble: String,
+    /// Its wall time (s).
+    seconds: f64,
 }
 
 /// The companion component of an NGA-West2 record (`RSN<n>_...`) among `names`.
@@ -125,71 +134,62 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
     } else {
         records.clone()
     };
-    let mut scaled: Vec<(String, f64, GroundMotion, Option<GroundMotion>)> = Vec::new();
+    // one motion per record (and companion) at the common dt; each run scales its pair
+    let mut motions = MotionSet::new(DT).map_err(err)?;
+    let mut runs: Vec<(String, f64, f64, f64, PodiumSpec)> = Vec::new();
     let uplift = seisfe::motions::G * (B / H);
+    let podium = podium()?;
+    let n_scales = if quick { QUICK_SCALES } else { N_SCALES };
+    let mut t_end: f64 = 0.0;
     for (r, (name, gm)) in records.iter().enumerate() {
         let mate = companion(name, &read_names)
             .and_then(|m| all.iter().find(|(n, _)| n == m))
             .map(|(_, g)| g);
+        let x = motions.add_record(gm).map_err(err)?;
+        let y = mate
+            .map(|g| motions.add_record(g))
+            .transpose()
+            .map_err(err)?;
+        t_end = t_end.max(gm.duration().max(mate.map_or(0.0, |g| g.duration())));
         let peak = gm.pga().max(mate.map_or(0.0, |g| g.pga()));
+        let pgv = gm.pgv().max(mate.map_or(0.0, |g| g.pgv()));
         let offset = (0.618_034 * r as f64).fract();
-        for j in 0..N_SCALES {
-            let k = K0 + K_SPAN * (j as f64 + offset) / N_SCALES as f64;
+        for j in 0..n_scales {
+            let k = K0 + K_SPAN * (j as f64 + offset) / n_scales as f64;
             let s = k * uplift / peak;
-            scaled.push((
-                name.clone(),
-                s,
-                gm.scaled(s).map_err(err)?,
-                mate.map(|g| g.scaled(s)).transpose().map_err(err)?,
-            ));
+            let spec = PodiumSpec {
+                podium,
+                band_fraction: BAND,
+                x,
+                y,
+                scale: s,
+            };
+            runs.push((name.clone(), s, s * peak, s * pgv, spec));
         }
     }
-    let podium = podium()?;
-    let runs: Vec<PodiumRun> = scaled
-        .iter()
-        .map(|(_, _, x, y)| {
-            let end = x.duration().max(y.as_ref().map_or(0.0, |g| g.duration()));
-            let mut opts = RockingOptions::new(end + FREE).with_record_breakpoints(x);
-            if let Some(y) = y {
-                opts = opts.with_record_breakpoints(y);
-            }
-            opts.rtol = 1e-8;
-            opts.atol = 1e-10;
-            opts.output_dt = 2e-3;
-            opts.overturn = Overturn::CriticalAngle;
-            // a run that chatters without end is left out (listed) rather than stall the suite
-            opts.max_steps = 400_000;
-            PodiumRun {
-                x,
-                y: y.as_ref()
-                    .map_or(&Quiet as &dyn Excitation, |g| g as &dyn Excitation),
-                opts,
-            }
-        })
-        .collect();
-    let peaks = podium_ensemble(&podium, &runs, 1e-3 * podium.alpha());
+    let specs: Vec<PodiumSpec> = runs.iter().map(|r| r.4).collect();
+    let options = EnsembleOptions {
+        t_end: Some(t_end + FREE),
+        ..Default::default()
+    };
+    let cpu = Cpu::new();
+    let start = std::time::Instant::now();
+    let peaks = PodiumEnsemble::new(&specs, motions, options)
+        .and_then(|e| e.run(&cpu))
+        .map_err(err)?;
+    let seconds = start.elapsed().as_secs_f64();
     let mut samples = Vec::with_capacity(peaks.len());
-    let mut failed = Vec::new();
-    for ((name, s, x, y), peak) in scaled.iter().zip(peaks) {
-        let peak = match peak {
-            Ok(p) => p,
-            Err(e) => {
-                failed.push(format!("{name} x {s:.3}: {e}"));
-                continue;
-            }
-        };
-        let pga = x.pga().max(y.as_ref().map_or(0.0, |g| g.pga()));
-        let pgv = x.pgv().max(y.as_ref().map_or(0.0, |g| g.pgv()));
+    for ((name, s, pga, pgv, _), peak) in runs.iter().zip(peaks) {
         let overturned = peak.overturned.is_some();
         samples.push(Sample {
             record: name.clone(),
             scale: *s,
             pga_g: pga / seisfe::motions::G,
-            pgv,
+            pgv: *pgv,
             demand: if overturned {
                 Some(RESTRAINER)
             } else {
-                (peak.tilt > 0.0).then_some(peak.displacement)
+                (peak.peak_tilt > 0.0).then_some(peak.peak_displacement)
             },
             overturned,
         });
@@ -198,7 +198,8 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
         samples,
         records: records.into_iter().map(|r| r.0).collect(),
         skipped,
-        failed,
+        ensemble: format!("{} podiums on {}", specs.len(), cpu.describe()),
+        seconds,
     })
 }
 
@@ -283,12 +284,13 @@ fn suite_inputs(s: &Suite) -> serde_json::Value {
         "records": s.records,
         "records_skipped": s.skipped,
         "runs": s.samples.len(),
-        "runs_failed_left_out": s.failed,
+        "ensemble": s.ensemble,
+        "ensemble_wall_seconds": s.seconds,
         "runs_uplifted": n_up,
         "runs_overturned_assigned_315mm": n_over,
         "demand": "peak slab displacement relative to the ground, 2 [b (1 - cos theta) + h sin theta] (m)",
         "im": "PGA (g) and PGV (m/s, no baseline correction): larger of the two components",
-        "solver": "rock_podium, Dormand-Prince rtol 1e-8, band of Eq. 4.41: 1e-3 alpha, record samples as breakpoints, 5 s free after the record",
+        "solver": format!("seisfe-gpu PodiumEnsemble (fixed-step RK4 at dt = {DT} s with step doubling near the band, events located by Illinois iterations; agrees with rock_podium to 6e-7 of the peak under pulses, 1.9e-3 under the Rinaldi pair), band of Eq. 4.41: {BAND} alpha, records resampled to dt, run to the end of the longest record + {FREE} s"),
         "substitute_for": "the dissertation's 200 shaking-table motions and 600 scaled copies (unavailable)",
     })
 }
