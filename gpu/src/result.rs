@@ -65,3 +65,66 @@ impl EnsembleResult {
         self.overturned[i].then(|| self.overturn_time[i])
     }
 }
+
+impl EnsembleResult {
+    /// Writes one CSV row per system (header `system,peak,peak_over_alpha,peak_time,
+    /// overturned,overturn_time,impacts,final_theta,final_omega,final_at_rest`), reals in
+    /// shortest round-trip form, so the peaks can be read back exactly, e.g. as the demands
+    /// of [`seisfe_rocking::psdm::fit_demand_model`].
+    pub fn write_csv(&self, mut w: impl std::io::Write) -> std::io::Result<()> {
+        writeln!(
+            w,
+            "system,peak,peak_over_alpha,peak_time,overturned,overturn_time,impacts,final_theta,final_omega,final_at_rest"
+        )?;
+        for i in 0..self.len() {
+            writeln!(
+                w,
+                "{i},{:e},{:e},{:e},{},{:e},{},{:e},{:e},{}",
+                self.peak[i],
+                self.peak_over_alpha(i),
+                self.peak_time[i],
+                self.overturned[i],
+                self.overturn_time[i],
+                self.impacts[i],
+                self.final_theta[i],
+                self.final_omega[i],
+                self.final_at_rest[i]
+            )?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{BlockSpec, Cpu, Ensemble, EnsembleBackend, EnsembleOptions, MotionSet};
+    use seisfe_motions::pulses::TypeA;
+
+    #[test]
+    fn csv_rows_read_back_exactly() {
+        let mut motions = MotionSet::new(0.005).unwrap();
+        motions
+            .add_pulse(&TypeA::new(0.3 * 9.81, 0.6).unwrap(), 0.6, 2.0)
+            .unwrap();
+        let blocks: Vec<_> = (0..5)
+            .map(|i| BlockSpec::new(2.0, 0.12 + 0.02 * i as f64, 0))
+            .collect();
+        let e = Ensemble::new(&blocks, motions, EnsembleOptions::default()).unwrap();
+        let r = Cpu::new().run(&e).unwrap();
+        let mut out = Vec::new();
+        r.write_csv(&mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let rows: Vec<Vec<&str>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect())
+            .collect();
+        assert_eq!(rows.len(), 5);
+        for (i, row) in rows.iter().enumerate() {
+            assert_eq!(row[1].parse::<f64>().unwrap(), r.peak[i]);
+            assert_eq!(row[4].parse::<bool>().unwrap(), r.overturned[i]);
+            assert_eq!(row[6].parse::<u32>().unwrap(), r.impacts[i]);
+        }
+        assert!(r.peak.iter().any(|&p| p > 0.0));
+    }
+}
