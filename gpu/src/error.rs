@@ -94,6 +94,9 @@ pub enum EnsembleError {
         /// The device limit.
         limit: u64,
     },
+    /// The run was cancelled through its [`crate::Control`].
+    #[error("run cancelled")]
+    Cancelled,
     /// The GPU reported an error while compiling, dispatching or reading back.
     #[error("GPU error: {0}")]
     Gpu(String),

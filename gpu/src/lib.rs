@@ -29,6 +29,7 @@
 
 mod backend;
 mod block;
+mod control;
 mod ensemble;
 mod error;
 mod motions;
@@ -41,6 +42,7 @@ pub mod wgpu;
 
 pub use backend::{Backend, Cpu, EnsembleBackend, Precision, Selection};
 pub use block::BlockSpec;
+pub use control::Control;
 pub use ensemble::Ensemble;
 pub use error::EnsembleError;
 pub use motions::MotionSet;

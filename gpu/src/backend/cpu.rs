@@ -2,6 +2,7 @@
 
 use super::lanes::{Chunk, LANES};
 use super::{EnsembleBackend, Precision};
+use crate::control::Control;
 use crate::ensemble::Ensemble;
 use crate::error::EnsembleError;
 use crate::result::{EnsembleResult, History};
@@ -11,22 +12,31 @@ use rayon::prelude::*;
 /// Integrates the systems in parallel with rayon, f64, the rocking crate's physics
 /// functions. With `threads = None` it uses rayon's global pool, else a pool of that
 /// many threads.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default)]
 pub struct Cpu {
     /// Worker threads (`None` = rayon's global pool).
     pub threads: Option<usize>,
+    /// Progress and cancellation of the rigid-block runs, if watched.
+    pub control: Option<Control>,
 }
 
 impl Cpu {
     /// On rayon's global pool.
     pub fn new() -> Self {
-        Self { threads: None }
+        Self::default()
+    }
+
+    /// The same backend reporting progress to, and stopping at the request of, `control`.
+    pub fn with_control(mut self, control: Control) -> Self {
+        self.control = Some(control);
+        self
     }
 
     /// On a dedicated pool of `threads` threads (at least 1).
     pub fn with_threads(threads: usize) -> Self {
         Self {
             threads: Some(threads.max(1)),
+            control: None,
         }
     }
 
@@ -49,7 +59,10 @@ impl Cpu {
         }
     }
 
-    fn integrate(e: &Ensemble) -> EnsembleResult {
+    fn integrate(e: &Ensemble, control: Option<&Control>) -> Result<EnsembleResult, EnsembleError> {
+        if let Some(c) = control {
+            c.start(e.len());
+        }
         let gl = e.globals();
         let every = e.options.history.as_ref().map_or(usize::MAX, |h| h.every);
         let chunks: Vec<usize> = (0..e.len()).step_by(LANES).collect();
@@ -79,13 +92,20 @@ impl Cpu {
                     every,
                     kept: &kept,
                     hist: &mut hist,
+                    control,
                 });
+                if let Some(ctl) = control {
+                    ctl.finished(count);
+                }
                 let states: Vec<SysState> = (0..count).map(|i| c.state(i)).collect();
                 let hist: Vec<(usize, Vec<Y>)> =
                     kept.iter().map(|&i| c.system(i)).zip(hist).collect();
                 (states, hist)
             })
             .collect::<Vec<_>>();
+        if control.is_some_and(Control::is_cancelled) {
+            return Err(EnsembleError::Cancelled);
+        }
         let mut per_system: Vec<SysState> = Vec::with_capacity(e.len());
         let mut kept: Vec<Option<Vec<Y>>> = vec![None; e.len()];
         for (states, hist) in per_chunk {
@@ -112,7 +132,7 @@ impl Cpu {
             })
             .collect();
         let st = |f: fn(&SysState) -> f64| per_system.iter().map(f).collect();
-        EnsembleResult {
+        Ok(EnsembleResult {
             peak: st(|s| s.peak),
             peak_time: st(|s| s.peak_time),
             overturned: per_system.iter().map(|s| s.overturned).collect(),
@@ -125,7 +145,7 @@ impl Cpu {
             histories,
             backend: String::new(),
             precision: Precision::F64,
-        }
+        })
     }
 }
 
@@ -137,6 +157,7 @@ struct Steps<'a, 'e> {
     every: usize,
     kept: &'a [usize],
     hist: &'a mut [Vec<Y>],
+    control: Option<&'a Control>,
 }
 
 impl pulp::WithSimd for Steps<'_, '_> {
@@ -146,7 +167,9 @@ impl pulp::WithSimd for Steps<'_, '_> {
     fn with_simd<S: pulp::Simd>(self, _simd: S) {
         let c = self.chunk;
         for k in 0..self.n_steps {
-            if c.all_dead() && self.kept.is_empty() {
+            if c.all_dead() && self.kept.is_empty()
+                || self.control.is_some_and(Control::is_cancelled)
+            {
                 break;
             }
             c.motion_step(self.gl, k);
@@ -172,7 +195,7 @@ impl EnsembleBackend for Cpu {
     }
 
     fn run(&self, ensemble: &Ensemble) -> Result<EnsembleResult, EnsembleError> {
-        let mut result = self.in_pool(|| Self::integrate(ensemble))?;
+        let mut result = self.in_pool(|| Self::integrate(ensemble, self.control.as_ref()))??;
         result.backend = self.describe();
         Ok(result)
     }
