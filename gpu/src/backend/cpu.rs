@@ -1,64 +1,126 @@
 //! The CPU backend: the scheme of [`crate::scheme`] in Rust, rayon across systems.
 
+use super::lanes::{Chunk, LANES};
 use super::{EnsembleBackend, Precision};
+use crate::control::Control;
 use crate::ensemble::Ensemble;
 use crate::error::EnsembleError;
 use crate::result::{EnsembleResult, History};
-use crate::scheme::SysState;
+use crate::scheme::{Globals, SysState, Y};
 use rayon::prelude::*;
 
 /// Integrates the systems in parallel with rayon, f64, the rocking crate's physics
 /// functions. With `threads = None` it uses rayon's global pool, else a pool of that
 /// many threads.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default)]
 pub struct Cpu {
     /// Worker threads (`None` = rayon's global pool).
     pub threads: Option<usize>,
+    /// Progress and cancellation of the rigid-block runs, if watched.
+    pub control: Option<Control>,
 }
 
 impl Cpu {
     /// On rayon's global pool.
     pub fn new() -> Self {
-        Self { threads: None }
+        Self::default()
+    }
+
+    /// The same backend reporting progress to, and stopping at the request of, `control`.
+    pub fn with_control(mut self, control: Control) -> Self {
+        self.control = Some(control);
+        self
     }
 
     /// On a dedicated pool of `threads` threads (at least 1).
     pub fn with_threads(threads: usize) -> Self {
         Self {
             threads: Some(threads.max(1)),
+            control: None,
         }
     }
 
-    fn integrate(e: &Ensemble) -> EnsembleResult {
+    /// Runs `f` on this backend's threads (rayon's global pool or a pool of `threads`).
+    pub(crate) fn in_pool<R: Send>(
+        &self,
+        f: impl FnOnce() -> R + Send,
+    ) -> Result<R, EnsembleError> {
+        match self.threads {
+            None => Ok(f()),
+            Some(n) => Ok(rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|_| EnsembleError::BadOption {
+                    name: "threads",
+                    value: n as f64,
+                    reason: "a rayon thread pool of this size could not be built",
+                })?
+                .install(f)),
+        }
+    }
+
+    fn integrate(e: &Ensemble, control: Option<&Control>) -> Result<EnsembleResult, EnsembleError> {
+        if let Some(c) = control {
+            c.start(e.len());
+        }
         let gl = e.globals();
         let every = e.options.history.as_ref().map_or(usize::MAX, |h| h.every);
-        let per_system = (0..e.len())
+        let chunks: Vec<usize> = (0..e.len()).step_by(LANES).collect();
+        let arch = pulp::Arch::new();
+        let per_chunk = chunks
             .into_par_iter()
-            .map(|i| {
-                let b = e.block(i);
-                let samples = e.motions.samples(e.motion[i]).unwrap_or(&[]);
-                let mut st = SysState::initial(e.theta0[i], e.omega0[i]);
-                let keep = e.history_slot[i].is_some();
-                let mut hist = Vec::with_capacity(if keep { e.history_len() } else { 0 });
-                if keep {
-                    hist.push(st.y);
+            .map(|first| {
+                let count = LANES.min(e.len() - first);
+                let mut c = Chunk::new(e, first, count);
+                let kept: Vec<usize> = (0..count)
+                    .filter(|&i| e.history_slot[c.system(i)].is_some())
+                    .collect();
+                let mut hist: Vec<Vec<Y>> = kept
+                    .iter()
+                    .map(|&i| {
+                        let mut v = Vec::with_capacity(e.history_len());
+                        v.push(c.state(i).y);
+                        v
+                    })
+                    .collect();
+                // compiled for the best instruction set of the machine (AVX2 + FMA where
+                // present; Rust never fuses a * b + c, so the numbers do not change)
+                arch.dispatch(Steps {
+                    chunk: &mut c,
+                    gl: &gl,
+                    n_steps: e.n_steps,
+                    every,
+                    kept: &kept,
+                    hist: &mut hist,
+                    control,
+                });
+                if let Some(ctl) = control {
+                    ctl.finished(count);
                 }
-                for k in 0..e.n_steps {
-                    st.motion_step(&b, &gl, samples, k);
-                    if keep && (k + 1) % every == 0 {
-                        hist.push(st.y);
-                    }
-                }
-                (st, hist)
+                let states: Vec<SysState> = (0..count).map(|i| c.state(i)).collect();
+                let hist: Vec<(usize, Vec<Y>)> =
+                    kept.iter().map(|&i| c.system(i)).zip(hist).collect();
+                (states, hist)
             })
             .collect::<Vec<_>>();
+        if control.is_some_and(Control::is_cancelled) {
+            return Err(EnsembleError::Cancelled);
+        }
+        let mut per_system: Vec<SysState> = Vec::with_capacity(e.len());
+        let mut kept: Vec<Option<Vec<Y>>> = vec![None; e.len()];
+        for (states, hist) in per_chunk {
+            per_system.extend(states);
+            for (s, v) in hist {
+                kept[s] = Some(v);
+            }
+        }
         let histories = e
             .options
             .history
             .iter()
             .flat_map(|h| h.systems.iter().map(move |&s| (s, h.every)))
             .map(|(s, every)| {
-                let samples = &per_system[s].1;
+                let samples = kept[s].as_deref().unwrap_or(&[]);
                 History {
                     system: s,
                     t: (0..samples.len())
@@ -69,20 +131,53 @@ impl Cpu {
                 }
             })
             .collect();
-        let st = |f: fn(&SysState) -> f64| per_system.iter().map(|(s, _)| f(s)).collect();
-        EnsembleResult {
+        let st = |f: fn(&SysState) -> f64| per_system.iter().map(f).collect();
+        Ok(EnsembleResult {
             peak: st(|s| s.peak),
             peak_time: st(|s| s.peak_time),
-            overturned: per_system.iter().map(|(s, _)| s.overturned).collect(),
+            overturned: per_system.iter().map(|s| s.overturned).collect(),
             overturn_time: st(|s| s.overturn_time),
-            impacts: per_system.iter().map(|(s, _)| s.impacts).collect(),
+            impacts: per_system.iter().map(|s| s.impacts).collect(),
             final_theta: st(|s| s.y.th),
             final_omega: st(|s| s.y.om),
-            final_at_rest: per_system.iter().map(|(s, _)| s.side == 0.0).collect(),
+            final_at_rest: per_system.iter().map(|s| s.side == 0.0).collect(),
             alpha: e.alpha.clone(),
             histories,
             backend: String::new(),
             precision: Precision::F64,
+        })
+    }
+}
+
+/// All motion steps of one chunk, with the history samples of its recorded lanes.
+struct Steps<'a, 'e> {
+    chunk: &'a mut Chunk<'e>,
+    gl: &'a Globals,
+    n_steps: usize,
+    every: usize,
+    kept: &'a [usize],
+    hist: &'a mut [Vec<Y>],
+    control: Option<&'a Control>,
+}
+
+impl pulp::WithSimd for Steps<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let c = self.chunk;
+        for k in 0..self.n_steps {
+            if c.all_dead() && self.kept.is_empty()
+                || self.control.is_some_and(Control::is_cancelled)
+            {
+                break;
+            }
+            c.motion_step(self.gl, k);
+            if (k + 1) % self.every == 0 {
+                for (v, &i) in self.hist.iter_mut().zip(self.kept) {
+                    v.push(c.state(i).y);
+                }
+            }
         }
     }
 }
@@ -100,18 +195,7 @@ impl EnsembleBackend for Cpu {
     }
 
     fn run(&self, ensemble: &Ensemble) -> Result<EnsembleResult, EnsembleError> {
-        let mut result = match self.threads {
-            None => Self::integrate(ensemble),
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|_| EnsembleError::BadOption {
-                    name: "threads",
-                    value: n as f64,
-                    reason: "a rayon thread pool of this size could not be built",
-                })?
-                .install(|| Self::integrate(ensemble)),
-        };
+        let mut result = self.in_pool(|| Self::integrate(ensemble, self.control.as_ref()))??;
         result.backend = self.describe();
         Ok(result)
     }
