@@ -234,7 +234,7 @@ impl Assembler {
     }
 
     /// Elements are updated in parallel when their total [`Element::state_cost`] reaches
-    /// `threshold` (default 64: 64 elastic elements, or a few fiber elements), and their
+    /// `threshold` (default 64: 64 elements of the default cost 1), and their
     /// matrices are formed in parallel when there are at least `threshold` elements.
     /// `usize::MAX` keeps everything on the calling thread.
     pub fn set_parallel_threshold(&mut self, threshold: usize) {

@@ -62,9 +62,11 @@ pub trait Element: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn num_dof(&self) -> usize {
         self.nodes().len() * self.ndf()
     }
-    /// Relative cost of one [`Element::update`], in units of an elastic element's (about a
-    /// microsecond; a fiber element counts one unit per ten fiber updates). The assembler
-    /// updates the elements in parallel when their total cost reaches its threshold.
+    /// Relative cost of one [`Element::update`], in units of an elastic element's (default 1).
+    /// The assembler updates the elements in parallel when their total cost reaches its
+    /// threshold ([`crate::Analysis::set_parallel_threshold`]). The built-in elements keep
+    /// the default: on the 2-core machine of `benches/README.md` the fiber models ran
+    /// slower in parallel than on one thread.
     fn state_cost(&self) -> usize {
         1
     }

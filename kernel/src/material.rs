@@ -115,12 +115,6 @@ pub trait Section: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn order(&self) -> usize {
         self.codes().len()
     }
-    /// Relative cost of one `set_trial`, in units of an elastic element's update (a fiber
-    /// section counts one unit per ten fibers); elements add up their sections' costs in
-    /// [`crate::Element::state_cost`].
-    fn state_cost(&self) -> usize {
-        1
-    }
     /// Sets the trial deformation (length `order()`), from the committed state.
     fn set_trial(&mut self, deformation: &[f64]) -> Result<(), MaterialError>;
     /// Trial deformation.

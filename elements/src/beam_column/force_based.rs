@@ -184,9 +184,6 @@ impl Element for ForceBeamColumn {
         self.frame.ndof / 2
     }
 
-    fn state_cost(&self) -> usize {
-        self.stations.state_cost()
-    }
     fn update(&mut self, trial: &ElementTrial<'_>) -> Result<(), ElementError> {
         let u = self.frame.check_trial(trial.u)?;
         self.frame.transf.update(u)?;

@@ -147,11 +147,6 @@ pub(crate) struct Stations {
 }
 
 impl Stations {
-    /// Cost of one element state determination (see `Element::state_cost`): the sections'.
-    pub(crate) fn state_cost(&self) -> usize {
-        1 + self.sections.iter().map(|s| s.state_cost()).sum::<usize>()
-    }
-
     /// One section per point, or a single section copied to every point (OpenSees
     /// `beamIntegration Lobatto tag secTag N`).
     pub(crate) fn new(

@@ -126,9 +126,6 @@ impl Section for SectionAggregator {
     fn codes(&self) -> &[SectionCode] {
         &self.codes
     }
-    fn state_cost(&self) -> usize {
-        self.base.as_ref().map_or(1, |b| b.state_cost())
-    }
     fn set_trial(&mut self, deformation: &[f64]) -> Result<(), MaterialError> {
         check_finite(NAME, deformation)?;
         if deformation.len() != self.codes.len() {

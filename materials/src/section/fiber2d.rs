@@ -65,9 +65,6 @@ impl Section for FiberSection2d {
     fn codes(&self) -> &[SectionCode] {
         &CODES
     }
-    fn state_cost(&self) -> usize {
-        1 + self.set.fibers.len() / 10
-    }
     fn set_trial(&mut self, deformation: &[f64]) -> Result<(), MaterialError> {
         check_finite(NAME, deformation)?;
         let d: [f64; 2] = deformation.try_into().map_err(|_| MaterialError::Other {

@@ -114,9 +114,6 @@ impl Section for FiberSection3d {
     fn codes(&self) -> &[SectionCode] {
         &CODES[..self.n()]
     }
-    fn state_cost(&self) -> usize {
-        1 + self.set.fibers.len() / 10
-    }
     fn set_trial(&mut self, deformation: &[f64]) -> Result<(), MaterialError> {
         check_finite(NAME, deformation)?;
         let n = self.n();
