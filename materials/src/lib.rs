@@ -24,7 +24,7 @@ pub use section::{
     wall_shear_spring, ElasticSection2d, ElasticSection3d, Fiber, FiberMaterial, FiberSection2d,
     FiberSection3d, Layer, Patch, SectionAggregator,
 };
-pub use uniaxial::BoucWen;
+pub use uniaxial::{bracketed_newton, BoucWen};
 pub use uniaxial::{
     Concrete01, Concrete02, Elastic, ElasticBilin, ElasticMultiLinear, ElasticPP, ElasticPPGap,
     Parallel, Steel01, Steel02, Viscous, ENT,

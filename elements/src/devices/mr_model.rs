@@ -3,6 +3,7 @@
 
 use crate::validate::{invalid, non_negative, positive};
 use seisfe_kernel::ElementError;
+use seisfe_materials::bracketed_newton;
 
 const NAME: &str = "MRDamper";
 const MAX_ITER: usize = 50;
@@ -225,37 +226,19 @@ impl MrDamperParams {
                 });
             }
         }
-        let (mut lo, mut hi) = (-b, b);
-        let mut z = zc.clamp(lo, hi);
-        let mut converged = false;
-        for _ in 0..MAX_ITER {
+        let residual = |z: f64| {
             let (g, dg, ..) = eval(z);
-            if g.abs() <= 1e-14 * scale {
-                converged = true;
-                break;
+            (g, dg)
+        };
+        let z = match bracketed_newton(residual, (-b, b), zc, scale, MAX_ITER) {
+            Ok(z) if z.is_finite() => z,
+            Ok(z) | Err(z) => {
+                return Err(ElementError::NotConverged {
+                    iterations: MAX_ITER,
+                    norm: eval(z).0.abs(),
+                })
             }
-            if g < 0.0 {
-                lo = z;
-            } else {
-                hi = z;
-            }
-            let newton = z - g / dg;
-            z = if dg > 0.0 && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            if hi - lo <= 1e-15 * scale {
-                converged = true;
-                break;
-            }
-        }
-        if !converged || !z.is_finite() {
-            return Err(ElementError::NotConverged {
-                iterations: MAX_ITER,
-                norm: eval(z).0.abs(),
-            });
-        }
+        };
         let (_, _, y, hw, hz) = eval(z);
         let jac = [[d1, -dt * alpha / cs], [hw, 1.0 - dt * hz]];
         // consistent derivatives: J [dy, dz] = -dR/dx dx - dR/dxd dxd

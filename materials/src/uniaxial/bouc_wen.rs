@@ -1,6 +1,7 @@
 //! Bouc-Wen smooth hysteretic law (Wen 1976), the base-isolator model of Table 2.1, integrated
 //! implicitly (backward Euler with a safeguarded Newton iteration on `z`).
 
+use super::root::bracketed_newton;
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -142,35 +143,24 @@ impl BoucWen {
         };
         // root bracket: z moves from z_c towards the loading bound in the direction of du
         let bound = self.z_max.max(zc.abs());
-        let (mut lo, mut hi) = if s > 0.0 { (zc, bound) } else { (-bound, zc) };
-        let mut z = (zc + s * self.phi(du, zc).0).clamp(lo, hi);
+        let bracket = if s > 0.0 { (zc, bound) } else { (-bound, zc) };
+        let start = zc + s * self.phi(du, zc).0;
         let scale = 1.0 + bound;
-        for _ in 0..MAX_ITER {
-            let (r, dr, phi) = g(z);
-            if r.abs() <= 1e-14 * scale {
-                return Ok((z, phi / (self.dy * dr)));
-            }
-            if r < 0.0 {
-                lo = z;
-            } else {
-                hi = z;
-            }
-            let newton = z - r / dr;
-            z = if dr > 0.0 && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            if hi - lo <= 1e-15 * scale {
+        let residual = |z: f64| {
+            let (r, dr, _) = g(z);
+            (r, dr)
+        };
+        match bracketed_newton(residual, bracket, start, scale, MAX_ITER) {
+            Ok(z) => {
                 let (_, dr, phi) = g(z);
-                return Ok((z, phi / (self.dy * dr)));
+                Ok((z, phi / (self.dy * dr)))
             }
+            Err(z) => Err(MaterialError::NotConverged {
+                material: NAME,
+                iterations: MAX_ITER,
+                residual: g(z).0.abs(),
+            }),
         }
-        Err(MaterialError::NotConverged {
-            material: NAME,
-            iterations: MAX_ITER,
-            residual: g(z).0.abs(),
-        })
     }
 }
 
