@@ -43,19 +43,9 @@ fn dissipated(p: &ImpactPhase) -> (f64, f64) {
 }
 
 fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
-    // the column of Section 4.3.3 (fig4.36): b = 1.7 m, h = 6.8 m, m_r = 10 kg, r = 0.75,
-    // Cp = 1300; an impact starting at θ = 1e-4 rad, θ̇ = −0.3 rad/s (N-kg-m)
-    let base = ImpactRockingParams {
-        m_b: 0.0,
-        m_r: 10.0,
-        b: 1.7,
-        h: 6.8,
-        r_er: 0.75,
-        r_el: 0.75,
-        cp: 1300.0,
-        thetadot_min: 0.01,
-        g: G,
-    };
+    // the column of Section 4.3.3 (fig4.36); an impact starting at θ = 1e-4 rad,
+    // θ̇ = −0.3 rad/s (N-kg-m)
+    let base = super::fig4_36::section_4_3_3_column();
     let (theta0, omega0) = (1e-4, -0.3);
     let none = || ValidationError::Other("fig4.33: no impact at the chosen state".into());
     let p0 = base.phase_at(theta0, omega0).ok_or_else(none)?;

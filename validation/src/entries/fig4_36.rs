@@ -24,10 +24,10 @@ fn other(e: impl std::fmt::Display) -> ValidationError {
     ValidationError::Other(e.to_string())
 }
 
-fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
-    // Section 4.3.3: b = 1.7 m, h = 6.8 m, m_r = 10 kg, m_b = 0, r_er = r_el = 0.75,
-    // Cp = 1300 kg m/(rad s), thetadot_min = 0.01; N-kg-m units
-    let params = ImpactRockingParams {
+/// The column of Section 4.3.3: b = 1.7 m, h = 6.8 m, m_r = 10 kg, m_b = 0,
+/// r_er = r_el = 0.75, Cp = 1300 kg m/(rad s), thetadot_min = 0.01; N-kg-m units.
+pub(super) fn section_4_3_3_column() -> ImpactRockingParams {
+    ImpactRockingParams {
         m_b: 0.0,
         m_r: 10.0,
         b: 1.7,
@@ -37,7 +37,11 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         cp: 1300.0,
         thetadot_min: 0.01,
         g: G,
-    };
+    }
+}
+
+fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
+    let params = section_4_3_3_column();
     let column = ImpactRockingColumn::new(params);
     let (ap, tp) = (0.4514 * G, 1.0);
     let t_end = if opts.quick { 5.0 } else { 10.0 };
