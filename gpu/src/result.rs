@@ -3,7 +3,7 @@
 use crate::backend::Precision;
 
 /// Outcome of an ensemble run: one entry per system in every vector.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct EnsembleResult {
     /// Peak |θ| (rad).
     pub peak: Vec<f64>,
@@ -32,7 +32,7 @@ pub struct EnsembleResult {
 }
 
 /// A decimated history θ(t), θ'(t) of one system.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct History {
     /// The system index.
     pub system: usize,
@@ -93,6 +93,14 @@ impl EnsembleResult {
         }
         Ok(())
     }
+
+    /// Writes the whole result (every per-system vector, the histories, backend and
+    /// precision) as one JSON object with the field names of this struct; reals in
+    /// shortest round-trip form (a non-finite value, e.g. the `overturn_time` of a block
+    /// that did not overturn, is written as `null`).
+    pub fn write_json(&self, w: impl std::io::Write) -> std::io::Result<()> {
+        serde_json::to_writer(w, self).map_err(std::io::Error::other)
+    }
 }
 
 #[cfg(test)]
@@ -101,7 +109,7 @@ mod tests {
     use seisfe_motions::pulses::TypeA;
 
     #[test]
-    fn csv_rows_read_back_exactly() {
+    fn csv_and_json_read_back_exactly() {
         let mut motions = MotionSet::new(0.005).unwrap();
         motions
             .add_pulse(&TypeA::new(0.3 * 9.81, 0.6).unwrap(), 0.6, 2.0)
@@ -126,5 +134,14 @@ mod tests {
             assert_eq!(row[6].parse::<u32>().unwrap(), r.impacts[i]);
         }
         assert!(r.peak.iter().any(|&p| p > 0.0));
+        let mut json = Vec::new();
+        r.write_json(&mut json).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&json).unwrap();
+        for i in 0..5 {
+            assert_eq!(v["peak"][i].as_f64().unwrap(), r.peak[i]);
+            assert_eq!(v["impacts"][i].as_u64().unwrap(), u64::from(r.impacts[i]));
+            assert_eq!(v["overturned"][i].as_bool().unwrap(), r.overturned[i]);
+        }
+        assert_eq!(v["backend"].as_str().unwrap(), r.backend);
     }
 }

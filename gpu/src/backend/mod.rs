@@ -13,7 +13,7 @@ use crate::error::EnsembleError;
 use crate::result::EnsembleResult;
 
 /// Floating-point precision of a backend's arithmetic.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
 pub enum Precision {
     /// IEEE binary64 throughout.
     F64,
