@@ -25,22 +25,30 @@ fn w_shape(v: &serde_json::Value, name: &str) -> Result<MemberProps, ValidationE
     })
 }
 
+/// The section names of the reference summary's list `key` (`columns_by_story`,
+/// `beams_by_floor`).
+pub(crate) fn section_names(
+    summary: &serde_json::Value,
+    key: &str,
+) -> Result<Vec<String>, ValidationError> {
+    summary
+        .get(key)
+        .and_then(|v| v.as_array())
+        .map(|a| {
+            a.iter()
+                .filter_map(|x| x.as_str().map(String::from))
+                .collect()
+        })
+        .ok_or_else(|| ValidationError::Reference {
+            file: SUMMARY.into(),
+            message: format!("no {key}"),
+        })
+}
+
 /// The frame of the reference, built from its section dimensions.
 pub fn frame() -> Result<PlaneFrame, ValidationError> {
     let s = reference::json(SUMMARY)?;
-    let names = |key: &str| -> Result<Vec<String>, ValidationError> {
-        s.get(key)
-            .and_then(|v| v.as_array())
-            .map(|a| {
-                a.iter()
-                    .filter_map(|x| x.as_str().map(String::from))
-                    .collect()
-            })
-            .ok_or_else(|| ValidationError::Reference {
-                file: SUMMARY.into(),
-                message: format!("no {key}"),
-            })
-    };
+    let names = |key: &str| section_names(&s, key);
     let columns = names("columns_by_story")?
         .iter()
         .map(|n| w_shape(&s, n))

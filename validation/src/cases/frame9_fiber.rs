@@ -45,19 +45,7 @@ pub fn w_section(
 pub fn build() -> Result<Domain, ValidationError> {
     let f = frame9::frame()?;
     let s = reference::json(SUMMARY)?;
-    let names = |key: &str| -> Result<Vec<String>, ValidationError> {
-        s.get(key)
-            .and_then(|v| v.as_array())
-            .map(|a| {
-                a.iter()
-                    .filter_map(|x| x.as_str().map(String::from))
-                    .collect()
-            })
-            .ok_or_else(|| ValidationError::Reference {
-                file: SUMMARY.into(),
-                message: format!("no {key}"),
-            })
-    };
+    let names = |key: &str| frame9::section_names(&s, key);
     let (columns, beams) = (names("columns_by_story")?, names("beams_by_floor")?);
     let stories = f.story_heights.len();
     let mut d = Domain::new(2, 3)?;
