@@ -6,16 +6,17 @@
 //! [`seisfe_rocking::rigid::physics::uplift_side`].
 
 use crate::ensemble::Ensemble;
-use crate::trig::sin_cos;
+use crate::trig::sin_cos_branching;
 use seisfe_rocking::rigid::physics::uplift_side;
 
 /// Eq. 4.3, `θ'' = -p² [sin(α s - θ) + (ü_g / g) cos(α s - θ)]`, term for term as
-/// [`seisfe_rocking::rigid::physics::rigid_block_accel`] but with [`sin_cos`] and `ü_g / g`
+/// [`seisfe_rocking::rigid::physics::rigid_block_accel`] but with the crate's own sine and
+/// cosine ([`sin_cos_branching`], the numbers of [`crate::trig::sin_cos`]) and `ü_g / g`
 /// as `ü_g · (1/g)`, so that both backends do the same operations (tested against the
 /// rocking crate's function).
 #[inline(always)]
 pub(crate) fn block_accel(p: f64, alpha: f64, g_inv: f64, side: f64, theta: f64, ag: f64) -> f64 {
-    let (s, c) = sin_cos(alpha * side - theta);
+    let (s, c) = sin_cos_branching(alpha * side - theta);
     -p * p * (s + ag * g_inv * c)
 }
 
@@ -106,10 +107,12 @@ struct Piece<'a> {
 }
 
 impl Piece<'_> {
+    #[inline(always)]
     fn ag(&self, tau: f64) -> f64 {
         self.a_l + (self.a_r - self.a_l) * (tau / self.h)
     }
 
+    #[inline(always)]
     fn f(&self, y: Y, ag: f64) -> Y {
         Y {
             th: y.om,
@@ -118,6 +121,7 @@ impl Piece<'_> {
     }
 
     /// Classical RK4 from `(tau, y)` over `hh`.
+    #[inline(always)]
     fn rk4(&self, y: Y, tau: f64, hh: f64) -> Y {
         let half = 0.5 * hh;
         let a_mid = self.ag(tau + half);
@@ -153,6 +157,7 @@ impl Piece<'_> {
     /// Offset `s` in the bracket `[sl, sr]` (states `yl`, `yr` there) where θ = `c`, by
     /// Newton on re-integration from `(tau, y0)` from the linear guess, and the state there.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn locate(
         &self,
         y0: Y,
@@ -177,6 +182,7 @@ impl Piece<'_> {
 }
 
 impl SysState {
+    #[inline(always)]
     fn peak_at(&mut self, th: f64, t: f64) {
         if th.abs() > self.peak {
             self.peak = th.abs();
@@ -185,6 +191,7 @@ impl SysState {
     }
 
     /// Peak over a piece from `(tau_a, ya)` to `(tau_b, yb)`; `t0` is the step's start time.
+    #[inline(always)]
     fn extremum(&mut self, pc: &Piece, t0: f64, tau_a: f64, ya: Y, tau_b: f64, yb: Y) {
         if ya.om * yb.om < 0.0 {
             let s = (tau_b - tau_a) * (ya.om / (ya.om - yb.om));
@@ -195,7 +202,9 @@ impl SysState {
     }
 
     /// One RK4 step of size `gl.h` from `t0` with ground acceleration linear from `a_l`
-    /// to `a_r`, with its uplift, impacts, overturning and peak.
+    /// to `a_r`, with its uplift, impacts, overturning and peak. Inlined into its callers so
+    /// that it compiles for the instruction set the CPU backend dispatches to.
+    #[inline(always)]
     pub(crate) fn substep(&mut self, b: &Block, gl: &Globals, t0: f64, a_l: f64, a_r: f64) {
         let h = gl.h;
         let mut pc = Piece {

@@ -1,8 +1,10 @@
-//! sin and cos in f64 from + - * and bit operations only: the algorithm of the shader's
+//! sin and cos in f64 from + - * fma and bit operations only: the algorithm of the shader's
 //! `shaders/trig_f64.wgsl` (Cody-Waite reduction by π/2, polynomial kernels to r^13 and
 //! r^14), written branch-free so that LLVM vectorises it across the lanes of
 //! [`crate::backend`]'s CPU chunks. Both backends evaluate Eq. 4.3 with it, so they differ
-//! only by the contraction of `a * b + c` on the device.
+//! only by which `a * b + c` are fused: here the polynomial steps always are (`mul_add`,
+//! one `vfmadd` where the CPU has FMA, which the CPU backend's dispatch selects; a correctly
+//! rounded library call elsewhere), on the device as its compiler contracts.
 
 /// 2/π, rounded (the shader's `TWO_OVER_PI`).
 const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
@@ -37,16 +39,48 @@ pub(crate) const COS: [f64; 6] = [
     -1.138_263_242_552_171_7e-11,
 ];
 
-/// `c[0] + z (c[1] + z (... + z c[5]))`, Horner from the innermost term as the shader.
+/// `c[0] + z (c[1] + z (... + z c[5]))`, Horner from the innermost term as the shader,
+/// each step one fused multiply-add.
 #[inline(always)]
 fn horner(c: &[f64; 6], z: f64) -> f64 {
     let mut p = c[5];
     let mut i = 5;
     while i > 0 {
         i -= 1;
-        p = c[i] + z * p;
+        p = z.mul_add(p, c[i]);
     }
     p
+}
+
+/// The polynomial kernels on the reduced argument `r` (|r| <= π/4): `(sin r, cos r)`.
+#[inline(always)]
+fn kernels(r: f64) -> (f64, f64) {
+    let z = r * r;
+    let s = (r * z).mul_add(horner(&SIN, z), r);
+    let c = (z * z).mul_add(horner(&COS, z), 1.0 - 0.5 * z);
+    (s, c)
+}
+
+/// Largest |x| for which [`sin_cos_reduced`] is [`sin_cos`]: there `x · 2/π` rounds to
+/// `k = 0`, the reduction leaves `r = x` exactly and the quadrant is 0.
+pub(crate) const REDUCED_RANGE: f64 = std::f64::consts::FRAC_PI_4;
+
+/// `(sin x, cos x)` for |x| <= [`REDUCED_RANGE`], bit for bit what [`sin_cos`] gives there
+/// (no argument reduction, no quadrant selection).
+#[inline(always)]
+pub(crate) fn sin_cos_reduced(x: f64) -> (f64, f64) {
+    kernels(x)
+}
+
+/// `(sin x, cos x)`: [`sin_cos_reduced`] where |x| <= [`REDUCED_RANGE`], else
+/// [`sin_cos`] (the same numbers, one branch; for the scalar scheme).
+#[inline(always)]
+pub(crate) fn sin_cos_branching(x: f64) -> (f64, f64) {
+    if x.abs() <= REDUCED_RANGE {
+        sin_cos_reduced(x)
+    } else {
+        sin_cos(x)
+    }
 }
 
 /// `(sin x, cos x)`, to about 1 ulp for |x| up to 1e3 (tests/trig.rs), branch-free.
@@ -56,9 +90,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     let k = shifted - ROUND;
     let q = shifted.to_bits();
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-    let z = r * r;
-    let s = r + r * z * horner(&SIN, z);
-    let c = (1.0 - 0.5 * z) + z * z * horner(&COS, z);
+    let (s, c) = kernels(r);
     // quadrant q: sin x = s, c, -s, -c and cos x = c, -s, -c, s
     let swap = 0u64.wrapping_sub(q & 1);
     let (sb, cb) = (s.to_bits(), c.to_bits());
@@ -110,5 +142,27 @@ mod tests {
         }
         assert!(worst <= 2.3e-16, "{worst:e}");
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn the_reduced_form_is_bit_identical_inside_its_range() {
+        let edge = REDUCED_RANGE;
+        let mut xs: Vec<f64> = (0..=100_000)
+            .map(|i| -edge + 2.0 * edge * f64::from(i) / 100_000.0)
+            .collect();
+        xs.extend([
+            edge,
+            -edge,
+            edge.next_down(),
+            -edge.next_down(),
+            0.0,
+            -0.0,
+            1e-300,
+        ]);
+        for x in xs {
+            let (a, b) = (sin_cos(x), sin_cos_reduced(x));
+            assert_eq!(a.0.to_bits(), b.0.to_bits(), "sin {x:e}");
+            assert_eq!(a.1.to_bits(), b.1.to_bits(), "cos {x:e}");
+        }
     }
 }

@@ -173,7 +173,7 @@ impl pulp::WithSimd for Steps<'_, '_> {
                 break;
             }
             c.motion_step(self.gl, k);
-            if (k + 1) % self.every == 0 {
+            if !self.kept.is_empty() && (k + 1) % self.every == 0 {
                 for (v, &i) in self.hist.iter_mut().zip(self.kept) {
                     v.push(c.state(i).y);
                 }

@@ -14,7 +14,7 @@
 use crate::ensemble::Ensemble;
 use crate::motions::MotionSet;
 use crate::scheme::{Block, Globals, SysState, Y};
-use crate::trig::sin_cos;
+use crate::trig::{sin_cos, sin_cos_reduced, REDUCED_RANGE};
 
 /// Systems per chunk: 8 f64 lanes fill four SSE2 / two AVX2 / one AVX-512 register.
 pub(crate) const LANES: usize = 8;
@@ -41,13 +41,28 @@ pub(crate) struct Chunk<'a> {
 }
 
 /// Eq. 4.3 for all lanes from `-p²`, `α s`, `θ` and `ü_g / g` (as `ü_g · (1/g)`): the
-/// operations of [`crate::scheme::block_accel`].
+/// operations of [`crate::scheme::block_accel`]. When every lane's argument `α s - θ` lies
+/// in [`REDUCED_RANGE`] (blocks with α <= π/4 rocking inside their overturning angle: the
+/// common case) the sine and cosine skip the argument reduction, which changes no bit.
 #[inline(always)]
 fn accel(np2: &V, alpha_s: &V, th: &V, ag_g: &V) -> V {
-    let mut out = [0.0; LANES];
+    let mut x = [0.0; LANES];
+    let mut reducible = true;
     for i in 0..LANES {
-        let (s, c) = sin_cos(alpha_s[i] - th[i]);
-        out[i] = np2[i] * (s + ag_g[i] * c);
+        x[i] = alpha_s[i] - th[i];
+        reducible &= x[i].abs() <= REDUCED_RANGE;
+    }
+    let mut out = [0.0; LANES];
+    if reducible {
+        for i in 0..LANES {
+            let (s, c) = sin_cos_reduced(x[i]);
+            out[i] = np2[i] * (s + ag_g[i] * c);
+        }
+    } else {
+        for i in 0..LANES {
+            let (s, c) = sin_cos(x[i]);
+            out[i] = np2[i] * (s + ag_g[i] * c);
+        }
     }
     out
 }
