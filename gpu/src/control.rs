@@ -1,11 +1,13 @@
-//! Progress and cancellation of long CPU runs, shared between the run and its caller.
+//! Progress and cancellation of long runs, shared between the run and its caller.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 
-/// A handle a caller keeps while [`crate::Cpu`] runs: it counts the systems done and asks the
-/// run to stop. Clones share the same state (pass one to [`crate::Cpu::with_control`], keep
-/// one to watch, e.g. from a thread that draws a progress bar).
+/// A handle a caller keeps while a backend runs: it counts the systems done and asks the
+/// run to stop. Clones share the same state (pass one to [`crate::Cpu::with_control`] or
+/// [`crate::Wgpu::with_control`], keep one to watch, e.g. from a thread that draws a
+/// progress bar, see [`Control::with_progress_bar`]). Every model (blocks, columns,
+/// podiums) honours it on both backends.
 #[derive(Debug, Clone, Default)]
 pub struct Control {
     done: Arc<AtomicUsize>,
@@ -20,7 +22,8 @@ impl Control {
     }
 
     /// Asks the run to stop; it returns [`crate::EnsembleError::Cancelled`] soon after
-    /// (checked once per motion step of every chunk of systems).
+    /// (on the CPU checked once per motion step of every system or chunk of systems, on
+    /// a GPU before every dispatch).
     pub fn cancel(&self) {
         self.cancelled.store(true, Ordering::Relaxed);
     }
@@ -45,5 +48,9 @@ impl Control {
 
     pub(crate) fn finished(&self, systems: usize) {
         self.done.fetch_add(systems, Ordering::Relaxed);
+    }
+
+    pub(crate) fn set_done(&self, systems: usize) {
+        self.done.store(systems, Ordering::Relaxed);
     }
 }

@@ -94,6 +94,24 @@ pub(crate) fn check_options(o: &EnsembleOptions) -> Result<(), EnsembleError> {
     Ok(())
 }
 
+/// Motion steps of a run, `ceil(t_end / dt)` with `t_end` the option or the duration of
+/// the longest motion; an error when that is no step at all.
+pub(crate) fn step_count(
+    motions: &MotionSet,
+    options: &EnsembleOptions,
+) -> Result<usize, EnsembleError> {
+    let t_end = options.t_end.unwrap_or_else(|| motions.duration());
+    let n = (t_end / motions.dt() * (1.0 - 1e-12)).ceil() as usize;
+    if n == 0 {
+        return Err(EnsembleError::BadOption {
+            name: "t_end",
+            value: t_end,
+            reason: "must span at least one motion step",
+        });
+    }
+    Ok(n)
+}
+
 impl Ensemble {
     /// Checks every block and option and lays the ensemble out.
     ///
@@ -185,15 +203,7 @@ impl Ensemble {
                 }
             }
         }
-        let t_end = e.options.t_end.unwrap_or_else(|| e.motions.duration());
-        e.n_steps = (t_end / e.motions.dt() * (1.0 - 1e-12)).ceil() as usize;
-        if e.n_steps == 0 {
-            return Err(EnsembleError::BadOption {
-                name: "t_end",
-                value: t_end,
-                reason: "must span at least one motion step",
-            });
-        }
+        e.n_steps = step_count(&e.motions, &e.options)?;
         Ok(e)
     }
 

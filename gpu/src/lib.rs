@@ -29,24 +29,29 @@
 
 mod backend;
 mod block;
+mod column;
 mod control;
 mod ensemble;
 mod error;
 mod motions;
 mod options;
 mod podium;
+mod progress;
 mod result;
+mod root;
 mod scheme;
 mod trig;
 pub mod wgpu;
 
 pub use backend::{Backend, Cpu, EnsembleBackend, Precision, Selection};
 pub use block::BlockSpec;
+pub use column::{ColumnBackend, ColumnEnsemble, ColumnResult, ColumnSpec};
 pub use control::Control;
 pub use ensemble::Ensemble;
 pub use error::EnsembleError;
 pub use motions::MotionSet;
 pub use options::{EnsembleOptions, HistorySpec, Overturn};
-pub use podium::{PodiumEnsemble, PodiumResult, PodiumSpec};
+pub use podium::{PodiumBackend, PodiumEnsemble, PodiumResult, PodiumSpec};
+pub use progress::ProgressBar;
 pub use result::{EnsembleResult, History};
 pub use wgpu::Wgpu;

@@ -1,8 +1,10 @@
 //! The automatic choice of backend: a hardware adapter, else software Vulkan, else CPU.
 
 use super::{Cpu, EnsembleBackend, Precision};
+use crate::column::{ColumnBackend, ColumnEnsemble, ColumnResult};
 use crate::ensemble::Ensemble;
 use crate::error::EnsembleError;
+use crate::podium::{PodiumBackend, PodiumEnsemble, PodiumResult};
 use crate::result::EnsembleResult;
 use crate::wgpu::Wgpu;
 
@@ -67,5 +69,23 @@ impl EnsembleBackend for Backend {
     }
     fn run(&self, ensemble: &Ensemble) -> Result<EnsembleResult, EnsembleError> {
         self.inner().run(ensemble)
+    }
+}
+
+impl ColumnBackend for Backend {
+    fn run_columns(&self, ensemble: &ColumnEnsemble) -> Result<ColumnResult, EnsembleError> {
+        match self {
+            Backend::Cpu(c) => c.run_columns(ensemble),
+            Backend::Wgpu(w) => w.run_columns(ensemble),
+        }
+    }
+}
+
+impl PodiumBackend for Backend {
+    fn run_podiums(&self, ensemble: &PodiumEnsemble) -> Result<Vec<PodiumResult>, EnsembleError> {
+        match self {
+            Backend::Cpu(c) => c.run_podiums(ensemble),
+            Backend::Wgpu(w) => w.run_podiums(ensemble),
+        }
     }
 }

@@ -6,12 +6,20 @@
 mod scheme;
 
 use crate::backend::Cpu;
+use crate::control::Control;
 use crate::error::EnsembleError;
 use crate::motions::MotionSet;
 use crate::options::{EnsembleOptions, Overturn};
 use rayon::prelude::*;
 use scheme::{Consts, Ground, PodiumState};
 use seisfe_rocking::podium::{podium_velocity_ratio, slab_displacement, Podium};
+
+/// A backend that integrates a [`PodiumEnsemble`]: [`Cpu`], [`crate::Wgpu`] and
+/// [`crate::Backend`].
+pub trait PodiumBackend {
+    /// Integrates every podium with the scheme of [`scheme`].
+    fn run_podiums(&self, ensemble: &PodiumEnsemble) -> Result<Vec<PodiumResult>, EnsembleError>;
+}
 
 /// One podium of an ensemble: geometry and mass ratio, the band of Eq. 4.41 as a fraction
 /// of α, the indices of its x and y ground motions (`None`: no motion in y) and a factor on
@@ -120,15 +128,7 @@ impl PodiumEnsemble {
                 }
             }
         }
-        let t_end = options.t_end.unwrap_or_else(|| motions.duration());
-        let n_steps = (t_end / motions.dt() * (1.0 - 1e-12)).ceil() as usize;
-        if n_steps == 0 {
-            return Err(EnsembleError::BadOption {
-                name: "t_end",
-                value: t_end,
-                reason: "must span at least one motion step",
-            });
-        }
+        let n_steps = crate::ensemble::step_count(&motions, &options)?;
         Ok(Self {
             specs: specs.to_vec(),
             motions,
@@ -147,7 +147,7 @@ impl PodiumEnsemble {
         self.specs.is_empty()
     }
 
-    fn consts(&self, s: &PodiumSpec) -> Consts {
+    pub(crate) fn consts(&self, s: &PodiumSpec) -> Consts {
         let p = s.podium;
         let band = s.band_fraction * p.alpha();
         Consts {
@@ -166,7 +166,7 @@ impl PodiumEnsemble {
         }
     }
 
-    fn run_one(&self, s: &PodiumSpec) -> PodiumResult {
+    fn run_one(&self, s: &PodiumSpec, stop: impl Fn() -> bool) -> PodiumResult {
         let c = self.consts(s);
         let xs = self.motions.samples(s.x).unwrap_or(&[]);
         let ys = s.y.and_then(|m| self.motions.samples(m)).unwrap_or(&[]);
@@ -188,7 +188,7 @@ impl PodiumEnsemble {
                 };
                 st.substep(&c, &g, k as f64 * dt + f64::from(j) * h);
             }
-            if st.overturned.is_some() {
+            if st.overturned.is_some() || stop() {
                 break;
             }
         }
@@ -201,8 +201,59 @@ impl PodiumEnsemble {
         }
     }
 
-    /// Integrates every podium on `cpu`'s threads; results in the order of the specs.
-    pub fn run(&self, cpu: &Cpu) -> Result<Vec<PodiumResult>, EnsembleError> {
-        cpu.in_pool(|| self.specs.par_iter().map(|s| self.run_one(s)).collect())
+    /// The podiums.
+    pub fn specs(&self) -> &[PodiumSpec] {
+        &self.specs
+    }
+
+    /// The motion set.
+    pub fn motions(&self) -> &MotionSet {
+        &self.motions
+    }
+
+    /// The options.
+    pub fn options(&self) -> &EnsembleOptions {
+        &self.options
+    }
+
+    /// Number of motion steps integrated, `ceil(t_end / dt)`.
+    pub fn n_steps(&self) -> usize {
+        self.n_steps
+    }
+
+    /// Integrates every podium on `backend` ([`Cpu`]: rayon across podiums; [`crate::Wgpu`]:
+    /// `shaders/podium.wgsl`, the same scheme); results in the order of the specs. Honours
+    /// the backend's [`crate::Control`] (progress per podium, cancellation:
+    /// [`EnsembleError::Cancelled`]).
+    pub fn run(&self, backend: &dyn PodiumBackend) -> Result<Vec<PodiumResult>, EnsembleError> {
+        backend.run_podiums(self)
+    }
+}
+
+impl PodiumBackend for Cpu {
+    fn run_podiums(&self, e: &PodiumEnsemble) -> Result<Vec<PodiumResult>, EnsembleError> {
+        let cpu = self;
+        let control = cpu.control.as_ref();
+        if let Some(c) = control {
+            c.start(e.len());
+        }
+        let stop = || control.is_some_and(Control::is_cancelled);
+        let results = cpu.in_pool(|| {
+            e.specs
+                .par_iter()
+                .map(|s| {
+                    let r = e.run_one(s, stop);
+                    // a podium stopped by a cancellation does not count as finished
+                    if let Some(c) = control.filter(|c| !c.is_cancelled()) {
+                        c.finished(1);
+                    }
+                    r
+                })
+                .collect::<Vec<_>>()
+        })?;
+        if stop() {
+            return Err(EnsembleError::Cancelled);
+        }
+        Ok(results)
     }
 }

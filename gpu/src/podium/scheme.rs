@@ -6,6 +6,7 @@
 //! at θ = 0 (Eq. 4.42, φ → φ + π), rest, overturning at the critical angle. Events are
 //! located by the Illinois method on re-integration from the piece's start.
 
+use crate::root::illinois;
 use seisfe_rocking::podium::{phi_accel, phi_rate_asymptotic, theta_accel, Podium};
 
 /// Most pieces (RK4 steps between events or from step halving) in one step.
@@ -126,40 +127,6 @@ impl Consts {
             hh *= 0.5;
         }
     }
-
-    /// The root in `(lo, hi]` of `f` (`f(lo) > 0 >= f(hi)`) by Illinois steps.
-    fn root(&self, f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
-        let (mut a, mut b) = (lo, hi);
-        let (mut fa, mut fb) = (f(a), f(b));
-        let mut side = 0;
-        for _ in 0..self.iterations {
-            if fa == fb {
-                break;
-            }
-            let c = (a * fb - b * fa) / (fb - fa);
-            let fc = f(c);
-            if fc * fb > 0.0 {
-                (b, fb) = (c, fc);
-                if side == -1 {
-                    fa *= 0.5;
-                }
-                side = -1;
-            } else if fc * fa > 0.0 {
-                (a, fa) = (c, fc);
-                if side == 1 {
-                    fb *= 0.5;
-                }
-                side = 1;
-            } else {
-                return c;
-            }
-        }
-        if fb.abs() < fa.abs() {
-            b
-        } else {
-            a
-        }
-    }
 }
 
 impl PodiumState {
@@ -206,7 +173,7 @@ impl PodiumState {
                 if excess(0.0) < 0.0 {
                     self.uplift(g.at(tau));
                 } else if excess(h - tau) < 0.0 {
-                    tau += c.root(excess, 0.0, h - tau);
+                    tau += illinois(excess, 0.0, h - tau, c.iterations);
                     self.uplift(g.at(tau));
                 } else {
                     return;
@@ -250,7 +217,12 @@ impl PodiumState {
                         return;
                     }
                 }
-                let s = c.root(|s| value(k, c.rk4(mode, g, &y0, tau, s)[0]), lo, hh);
+                let s = illinois(
+                    |s| value(k, c.rk4(mode, g, &y0, tau, s)[0]),
+                    lo,
+                    hh,
+                    c.iterations,
+                );
                 if first.is_none_or(|(_, f)| s < f) {
                     first = Some((k, s));
                 }

@@ -1,7 +1,10 @@
 //! The wgpu backend: the scheme of [`crate::Ensemble`] as a WGSL compute shader, one
 //! invocation per system, f64 where the adapter has [`wgpu::Features::SHADER_F64`].
 
+mod column;
+mod dispatch;
 mod gpu_io;
+mod podium;
 mod run;
 mod selftest;
 mod shader;
@@ -10,8 +13,10 @@ mod trig;
 pub use shader::Trig;
 
 use crate::backend::Precision;
+use crate::control::Control;
 use crate::error::EnsembleError;
 use gpu_io::ErrorSink;
+use std::sync::OnceLock;
 
 /// Which precision to ask of an adapter.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -34,7 +39,12 @@ pub struct Wgpu {
     info: wgpu::AdapterInfo,
     precision: Precision,
     kernel: wgpu::ComputePipeline,
+    /// The column-foundation kernel, compiled on first use.
+    column_kernel: OnceLock<wgpu::ComputePipeline>,
+    /// The podium kernel, compiled on first use.
+    podium_kernel: OnceLock<wgpu::ComputePipeline>,
     errors: ErrorSink,
+    control: Option<Control>,
 }
 
 impl std::fmt::Debug for Wgpu {
@@ -128,13 +138,24 @@ impl Wgpu {
             info,
             precision,
             kernel,
+            column_kernel: OnceLock::new(),
+            podium_kernel: OnceLock::new(),
             errors,
+            control: None,
         };
         w.self_test().map_err(|e| EnsembleError::DeviceRejected {
             adapter: w.info.name.clone(),
             reason: e.to_string(),
         })?;
         Ok(w)
+    }
+
+    /// The same device reporting progress to, and stopping at the request of, `control`
+    /// (checked before every dispatch; progress advances by dispatch, counting every
+    /// system as done in proportion to the motion steps dispatched).
+    pub fn with_control(mut self, control: Control) -> Self {
+        self.control = Some(control);
+        self
     }
 
     /// The adapter's description.

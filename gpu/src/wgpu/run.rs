@@ -1,9 +1,8 @@
 //! Running an ensemble on the device: upload in structure-of-arrays buffers, dispatch in
 //! chunks of motion steps, read the state back.
 
-use super::gpu_io::{
-    bind_group, read_back, real_bytes, real_size, real_values, storage, workgroups,
-};
+use super::dispatch::Steps;
+use super::gpu_io::{bind_group, read_back, real_bytes, real_size, real_values, storage};
 use super::Wgpu;
 use crate::backend::{EnsembleBackend, Precision};
 use crate::ensemble::Ensemble;
@@ -11,8 +10,6 @@ use crate::error::EnsembleError;
 use crate::result::{EnsembleResult, History};
 use crate::scheme::SysState;
 
-/// System-substeps per dispatch: keeps each submission short (watchdogs of desktop GPUs).
-const WORK_PER_DISPATCH: usize = 1 << 24;
 const NO_HISTORY: u32 = u32::MAX;
 
 /// Mirrors the shader's `Params` (12 u32, 48 bytes).
@@ -92,18 +89,20 @@ impl Wgpu {
         let mut bound = vec![&up.params];
         bound.extend(up.buffers.iter());
         let group = bind_group(&self.device, &self.kernel, &bound);
-        let n = e.len();
-        let (x, y, row) = workgroups(n);
-        let per_step = n * e.options.substeps as usize;
-        let chunk = (WORK_PER_DISPATCH / per_step.max(1)).max(1);
         let hist = e.options.history.as_ref();
-        let mut k0 = 0;
-        loop {
-            let k1 = (k0 + chunk).min(e.n_steps);
+        let steps = Steps {
+            pipeline: &self.kernel,
+            group: &group,
+            params: &up.params,
+            n: e.len(),
+            n_steps: e.n_steps,
+            substeps: e.options.substeps,
+        };
+        self.dispatch_steps(&steps, |k0, k1, row| {
             let params = Params {
-                n: n as u32,
-                k0: k0 as u32,
-                k1: k1 as u32,
+                n: e.len() as u32,
+                k0,
+                k1,
                 substeps: e.options.substeps,
                 hist_every: hist.map_or(1, |h| h.every as u32),
                 hist_len: e.history_len() as u32,
@@ -112,24 +111,8 @@ impl Wgpu {
                 row,
                 pad: [0; 3],
             };
-            self.queue
-                .write_buffer(&up.params, 0, bytemuck::bytes_of(&params));
-            let mut encoder = self
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-            {
-                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
-                pass.set_pipeline(&self.kernel);
-                pass.set_bind_group(0, &group, &[]);
-                pass.dispatch_workgroups(x, y, 1);
-            }
-            self.queue.submit(Some(encoder.finish()));
-            self.errors.take()?;
-            k0 = k1;
-            if k0 >= e.n_steps {
-                return Ok(());
-            }
-        }
+            bytemuck::bytes_of(&params).to_vec()
+        })
     }
 
     fn collect(&self, e: &Ensemble, up: &Uploaded) -> Result<EnsembleResult, EnsembleError> {

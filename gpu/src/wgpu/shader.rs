@@ -7,6 +7,8 @@ const TRIG_F64: &str = include_str!("../shaders/trig_f64.wgsl");
 const TRIG_BUILTIN: &str = include_str!("../shaders/trig_builtin.wgsl");
 const TRIG_EVAL: &str = include_str!("../shaders/trig_eval.wgsl");
 const ENSEMBLE: &str = include_str!("../shaders/ensemble.wgsl");
+const COLUMN: &str = include_str!("../shaders/column.wgsl");
+const PODIUM: &str = include_str!("../shaders/podium.wgsl");
 
 /// Which sin and cos a shader uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -43,6 +45,16 @@ fn header(precision: Precision, trig: Trig) -> String {
 /// The ensemble kernel (entry point `ensemble`).
 pub(crate) fn ensemble_source(precision: Precision) -> String {
     header(precision, Trig::Ours) + ENSEMBLE
+}
+
+/// The column-foundation kernel (entry point `column`).
+pub(crate) fn column_source(precision: Precision) -> String {
+    header(precision, Trig::Ours) + COLUMN
+}
+
+/// The podium kernel (entry point `podium`).
+pub(crate) fn podium_source(precision: Precision) -> String {
+    header(precision, Trig::Ours) + PODIUM
 }
 
 /// The trig evaluation kernel (entry point `trig`).

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod cases;
+pub mod columns;
 
 use seisfe_gpu::Wgpu;
 use std::sync::OnceLock;

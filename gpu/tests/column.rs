@@ -1,0 +1,235 @@
+//! The deformable column-foundation ensemble (Section 4.2.2, full-contact impact): Cpu and
+//! Wgpu give the same numbers in f64; both match the rocking crate's event-driven
+//! Dormand-Prince solver `rock_flexible` (an independent integration of Eq. 4.15-4.25);
+//! full contact is the damped SDOF of Eq. 4.17 in closed form.
+
+mod common;
+
+use common::columns::{column_cases, column_ensemble, options, T_END};
+use seisfe_gpu::{
+    ColumnEnsemble, ColumnResult, ColumnSpec, Control, Cpu, EnsembleBackend, EnsembleError,
+    EnsembleOptions, MotionSet, Precision,
+};
+use seisfe_motions::pulses::TypeA;
+use seisfe_rocking::flexible::{rock_flexible, FlexibleColumn, ImpactMechanism};
+use seisfe_rocking::RockingOptions;
+
+/// Largest relative difference of the peak rotations and drifts, and the number of
+/// differing overturn flags.
+fn compare(a: &ColumnResult, b: &ColumnResult) -> (f64, f64, usize) {
+    let rel = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .map(|(p, q)| (p - q).abs() / p.max(1e-300))
+            .fold(0.0, f64::max)
+    };
+    let flags = (0..a.len())
+        .filter(|&i| a.overturned[i] != b.overturned[i])
+        .count();
+    (
+        rel(&a.peak_theta, &b.peak_theta),
+        rel(&a.peak_drift, &b.peak_drift),
+        flags,
+    )
+}
+
+#[test]
+fn cpu_and_wgpu_agree_to_rounding_in_f64() {
+    let Some(gpu) = common::device() else { return };
+    assert_eq!(gpu.precision(), Precision::F64, "{}", gpu.describe());
+    let e = column_ensemble(400, 21);
+    let c = e.run(&Cpu::new()).unwrap();
+    let g = e.run(gpu).unwrap();
+    let (th, u, flags) = compare(&c, &g);
+    let rocked = c.peak_theta.iter().filter(|&&p| p > 0.0).count();
+    let overturned = c.overturned.iter().filter(|&&o| o).count();
+    let impacts: u32 = c.impacts.iter().sum();
+    eprintln!(
+        "{} vs {}: peak theta rel. diff {th:e}, peak drift {u:e}; {rocked} of {} rocked, \
+         {overturned} overturned, {impacts} impacts",
+        g.backend,
+        c.backend,
+        e.len()
+    );
+    assert!(th < 1e-9 && u < 1e-9, "{th:e} {u:e}");
+    assert_eq!(flags, 0);
+    // the impact counts agree but in chattering (Zeno) sequences, where rounding decides
+    // how many impacts fit before the per-step event limit
+    let chattering = (0..e.len())
+        .filter(|&i| c.impacts[i] != g.impacts[i])
+        .count();
+    for i in 0..e.len() {
+        assert!(c.impacts[i] == g.impacts[i] || c.impacts[i].min(g.impacts[i]) > 50);
+    }
+    assert!(chattering <= 2, "{chattering}");
+    assert!(rocked > 300, "{rocked}");
+    for i in 0..e.len() {
+        assert!((c.peak_theta_time[i] - g.peak_theta_time[i]).abs() < 1e-9);
+        if c.overturned[i] {
+            assert!((c.overturn_time[i] - g.overturn_time[i]).abs() < 1e-9);
+        }
+    }
+}
+
+/// Peak |θ|, peak |u| and overturning of the event-driven solver (rtol 1e-10, output
+/// every 0.05 ms: the column vibrates at up to 30 rad/s after an impact) under the motion the ensemble saw.
+fn reference(col: &FlexibleColumn, motions: &MotionSet, m: usize) -> (f64, f64, Option<f64>) {
+    let gm = motions.ground_motion(m).unwrap();
+    let mut opts = RockingOptions::new(T_END).with_record_breakpoints(&gm);
+    opts.output_dt = 5e-5;
+    let r = rock_flexible(col, ImpactMechanism::FullContact, &gm, &opts).unwrap();
+    let peak = |k: usize| r.y.iter().map(|y| y[k].abs()).fold(0.0, f64::max);
+    (peak(0), peak(2), r.overturned)
+}
+
+#[test]
+fn both_backends_match_the_event_driven_solver_under_pulses() {
+    let n = 240;
+    let (specs, motions) = column_cases(n, 5);
+    let e = ColumnEnsemble::new(&specs, motions.clone(), options()).unwrap();
+    let mut results = vec![e.run(&Cpu::new()).unwrap()];
+    if let Some(gpu) = common::device() {
+        results.push(e.run(gpu).unwrap());
+    }
+    let refs: Vec<_> = specs
+        .iter()
+        .map(|s| reference(&s.column, &motions, s.motion))
+        .collect();
+    for r in &results {
+        let (mut th, mut u, mut t_ov) = (0.0f64, 0.0f64, 0.0f64);
+        let mut overturned = 0;
+        for (i, (p_th, p_u, ov)) in refs.iter().enumerate() {
+            assert_eq!(ov.is_some(), r.overturned[i], "system {i}: overturn flag");
+            if let Some(t) = ov {
+                overturned += 1;
+                t_ov = t_ov.max((t - r.overturn_time[i]).abs());
+                continue;
+            }
+            th = th.max((p_th - r.peak_theta[i]).abs() / p_th.max(1e-300));
+            u = u.max((p_u - r.peak_drift[i]).abs() / p_u);
+        }
+        eprintln!(
+            "{}: vs event-driven solver, peak theta {th:e}, peak drift {u:e} relative over \
+             {} survivors; overturning instants of {overturned} to {t_ov:e} s",
+            r.backend,
+            n - overturned
+        );
+        assert!(th < 1e-4 && u < 1e-3, "{th:e} {u:e}");
+        assert!(t_ov < 1e-4, "{t_ov:e}");
+        assert!(n - overturned > n / 2, "{overturned}");
+    }
+}
+
+#[test]
+fn full_contact_is_the_damped_oscillator_of_eq_4_17() {
+    // no ground motion, a released column drift below the uplift margin: Eq. 4.17 is
+    // u'' + 2 ξ w_n u' + w_n² u = 0, u = e^{-ξ w_n t} (u0 cos w_d t + ξ w_n u0 / w_d sin w_d t);
+    // the error of RK4 falls 16-fold per halving of the step
+    let (wn, xi, u0) = (12.0, 0.05, 0.01);
+    let col = FlexibleColumn::new(10.0, 2.0, 0.8, 4.0, 1.0, wn, xi).unwrap();
+    let mut motions = MotionSet::new(0.005).unwrap();
+    motions
+        .add_pulse(&TypeA::new(0.0, 1.0).unwrap(), 1.0, 2.0)
+        .unwrap();
+    let spec = ColumnSpec::new(col, 0).with_initial([0.0, 0.0, u0, 0.0]);
+    let t = 2.0;
+    let wd = wn * (1.0 - xi * xi).sqrt();
+    let decay = (-xi * wn * t).exp();
+    let (s, c) = (wd * t).sin_cos();
+    let u = decay * (u0 * c + xi * wn * u0 / wd * s);
+    let gpu = common::device();
+    let mut errors = Vec::new();
+    for substeps in [1, 2, 4] {
+        let options = EnsembleOptions {
+            substeps,
+            ..Default::default()
+        };
+        let e = ColumnEnsemble::new(&[spec], motions.clone(), options).unwrap();
+        assert_eq!(e.n_steps(), 400);
+        let r = e.run(&Cpu::new()).unwrap();
+        let y = r.final_state[0];
+        assert!(r.final_in_contact[0] && r.impacts[0] == 0 && y[0] == 0.0);
+        assert_eq!(r.peak_drift[0], u0);
+        if let Some(g) = gpu {
+            assert!((e.run(g).unwrap().final_state[0][2] - y[2]).abs() < 1e-15);
+        }
+        errors.push((y[2] - u).abs() / u0);
+    }
+    eprintln!("free vibration: error of u(2 s) / u0 at 1, 2, 4 substeps: {errors:?}");
+    for w in errors.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!((3.7..4.3).contains(&order), "{order}");
+    }
+    assert!(errors[2] < 1e-8, "{:e}", errors[2]);
+}
+
+#[test]
+fn bad_input_is_a_typed_error_before_any_run() {
+    let (specs, motions) = column_cases(4, 1);
+    let new = |s: &[ColumnSpec]| ColumnEnsemble::new(s, motions.clone(), options());
+    assert!(matches!(new(&[]), Err(EnsembleError::NoSystems)));
+    let mut bad = specs.clone();
+    bad[2].column.wn = f64::NAN;
+    assert!(matches!(
+        new(&bad),
+        Err(EnsembleError::BadParameter {
+            system: 2,
+            name: "wn",
+            ..
+        })
+    ));
+    let mut bad = specs.clone();
+    bad[1].motion = motions.len();
+    assert!(matches!(
+        new(&bad),
+        Err(EnsembleError::MotionIndex { system: 1, .. })
+    ));
+    let mut bad = specs.clone();
+    bad[3].initial[0] = 1.0; // beyond the critical angle atan(b/H)
+    assert!(matches!(
+        new(&bad),
+        Err(EnsembleError::BadParameter {
+            system: 3,
+            name: "theta0",
+            ..
+        })
+    ));
+    let mut bad = specs.clone();
+    bad[0].scale = f64::INFINITY;
+    assert!(new(&bad).is_err());
+}
+
+#[test]
+fn progress_and_cancellation_on_both_backends() {
+    let e = column_ensemble(64, 9);
+    let control = Control::new();
+    let r = e.run(&Cpu::new().with_control(control.clone())).unwrap();
+    assert_eq!((r.len(), control.progress()), (64, (64, 64)));
+    // cancelled while running: a typed error, and it stopped early
+    let big = column_ensemble(4000, 9);
+    let control = Control::new();
+    let watcher = {
+        let c = control.clone();
+        std::thread::spawn(move || {
+            while c.progress().0 == 0 {
+                std::thread::yield_now();
+            }
+            c.cancel();
+        })
+    };
+    let r = big.run(&Cpu::with_threads(1).with_control(control.clone()));
+    watcher.join().unwrap();
+    assert!(matches!(r, Err(EnsembleError::Cancelled)), "{r:?}");
+    let (done, total) = control.progress();
+    eprintln!("cpu: cancelled after {done} of {total} systems");
+    assert!(done < total / 2, "{done} of {total}");
+    if let Some(adapter) = seisfe_gpu::Wgpu::adapters().into_iter().next() {
+        let gpu = seisfe_gpu::Wgpu::from_adapter(&adapter, Default::default()).unwrap();
+        let control = Control::new();
+        let gpu = gpu.with_control(control.clone());
+        e.run(&gpu).unwrap();
+        assert_eq!(control.progress(), (64, 64));
+        control.cancel();
+        assert!(matches!(e.run(&gpu), Err(EnsembleError::Cancelled)));
+    }
+}
