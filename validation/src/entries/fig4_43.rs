@@ -19,8 +19,11 @@ use seisfe::rocking::podium::Podium;
 use seisfe::rocking::psdm::{
     bootstrap_demand_model, empirical_cdf, fit_demand_model, DemandModel, SplitMix64,
 };
-use seisfe_gpu::{Cpu, EnsembleBackend, EnsembleOptions, MotionSet, PodiumEnsemble, PodiumSpec};
+use seisfe_gpu::{
+    Control, Cpu, EnsembleBackend, EnsembleOptions, MotionSet, PodiumEnsemble, PodiumSpec,
+};
 use serde_json::json;
+use std::io::IsTerminal;
 use std::sync::OnceLock;
 
 pub(super) fn entry() -> Entry {
@@ -172,12 +175,20 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
         t_end: Some(t_end + FREE),
         ..Default::default()
     };
-    let cpu = Cpu::new();
+    let control = Control::new();
+    let cpu = Cpu::new().with_control(control.clone());
+    // a progress bar where a person watches (stderr is a terminal), none in logs
+    let bar = std::io::stderr()
+        .is_terminal()
+        .then(|| control.progress_bar("fig4.43 podiums"));
     let start = std::time::Instant::now();
     let peaks = PodiumEnsemble::new(&specs, motions, options)
         .and_then(|e| e.run(&cpu))
         .map_err(err)?;
     let seconds = start.elapsed().as_secs_f64();
+    if let Some(b) = bar {
+        b.finish();
+    }
     let mut samples = Vec::with_capacity(peaks.len());
     for ((name, s, pga, pgv, _), peak) in runs.iter().zip(peaks) {
         let overturned = peak.overturned.is_some();
