@@ -7,6 +7,14 @@
 //! the same numbers to rounding. [`Backend::auto`] picks a hardware adapter, else software
 //! Vulkan (Mesa llvmpipe: packages `mesa-vulkan-drivers` and `libvulkan1`), else the CPU.
 //!
+//! Two more models run the same way, each with its own fixed-step scheme mirrored by a
+//! shader: the deformable column-foundation of Section 4.2.2 with the full-contact impact
+//! ([`ColumnEnsemble`], Eq. 4.15-4.25, `shaders/column.wgsl`) and the 3D wobbling podium
+//! of Section 4.4.3 ([`PodiumEnsemble`], Eq. 4.39-4.42, `shaders/podium.wgsl`); both take
+//! any [`ColumnBackend`] / [`PodiumBackend`] ([`Cpu`], [`Wgpu`], [`Backend`]). Every run
+//! reports progress to, and stops at the request of, a [`Control`] (drawn as a terminal
+//! bar by [`Control::progress_bar`]).
+//!
 //! In f64 the shader computes sin and cos itself (`shaders/trig_f64.wgsl`: Cody-Waite
 //! reduction and polynomial kernels from + - * only), since f64 transcendental builtins are
 //! missing or wrong on some drivers (llvmpipe); every device is self-tested against the

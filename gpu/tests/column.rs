@@ -231,5 +231,26 @@ fn progress_and_cancellation_on_both_backends() {
         assert_eq!(control.progress(), (64, 64));
         control.cancel();
         assert!(matches!(e.run(&gpu), Err(EnsembleError::Cancelled)));
+        // cancelled while running: 5 motion steps per dispatch, stopped after the first
+        let control = Control::new();
+        let gpu = seisfe_gpu::Wgpu::from_adapter(&adapter, Default::default())
+            .unwrap()
+            .with_dispatch_work(64 * 4 * 5)
+            .with_control(control.clone());
+        let watcher = {
+            let c = control.clone();
+            std::thread::spawn(move || {
+                while c.progress().0 == 0 {
+                    std::thread::yield_now();
+                }
+                c.cancel();
+            })
+        };
+        let r = e.run(&gpu);
+        watcher.join().unwrap();
+        assert!(matches!(r, Err(EnsembleError::Cancelled)), "{r:?}");
+        let (done, total) = control.progress();
+        eprintln!("wgpu: cancelled after {done} of {total} system-equivalents");
+        assert!(done < total / 2, "{done} of {total}");
     }
 }

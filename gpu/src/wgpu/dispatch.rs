@@ -5,8 +5,9 @@ use super::Wgpu;
 use crate::control::Control;
 use crate::error::EnsembleError;
 
-/// System-substeps per dispatch: keeps each submission short (watchdogs of desktop GPUs).
-const WORK_PER_DISPATCH: usize = 1 << 24;
+/// Default system-substeps per dispatch: keeps each submission short (watchdogs of
+/// desktop GPUs).
+pub(super) const WORK_PER_DISPATCH: usize = 1 << 24;
 
 /// One kernel's dispatches: its pipeline and bind group, the uniform buffer of its
 /// parameters, the number of systems, motion steps and substeps.
@@ -31,7 +32,7 @@ impl Wgpu {
     ) -> Result<(), EnsembleError> {
         let (x, y, row) = workgroups(d.n);
         let per_step = d.n * d.substeps as usize;
-        let chunk = (WORK_PER_DISPATCH / per_step.max(1)).max(1);
+        let chunk = (self.work_per_dispatch / per_step.max(1)).max(1);
         let control = self.control.as_ref();
         if let Some(c) = control {
             c.start(d.n);

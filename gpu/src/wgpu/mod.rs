@@ -45,6 +45,8 @@ pub struct Wgpu {
     podium_kernel: OnceLock<wgpu::ComputePipeline>,
     errors: ErrorSink,
     control: Option<Control>,
+    /// System-substeps per dispatch.
+    work_per_dispatch: usize,
 }
 
 impl std::fmt::Debug for Wgpu {
@@ -142,6 +144,7 @@ impl Wgpu {
             podium_kernel: OnceLock::new(),
             errors,
             control: None,
+            work_per_dispatch: dispatch::WORK_PER_DISPATCH,
         };
         w.self_test().map_err(|e| EnsembleError::DeviceRejected {
             adapter: w.info.name.clone(),
@@ -155,6 +158,15 @@ impl Wgpu {
     /// system as done in proportion to the motion steps dispatched).
     pub fn with_control(mut self, control: Control) -> Self {
         self.control = Some(control);
+        self
+    }
+
+    /// The same device dispatching at most `system_substeps` (at least 1; default 2^24)
+    /// system-substeps per submission: smaller keeps each submission under the watchdog
+    /// of a desktop GPU and makes cancellation and progress finer, at some cost in
+    /// throughput.
+    pub fn with_dispatch_work(mut self, system_substeps: usize) -> Self {
+        self.work_per_dispatch = system_substeps.max(1);
         self
     }
 
