@@ -112,3 +112,34 @@ fn podium_runs_honour_their_control() {
         assert!(matches!(e.run(&gpu), Err(EnsembleError::Cancelled)));
     }
 }
+
+#[test]
+fn podium_f32_device_tracks_f64_to_single_precision() {
+    let Some(adapter) = seisfe_gpu::Wgpu::adapters().into_iter().next() else {
+        eprintln!("SKIPPED: no GPU adapter");
+        return;
+    };
+    let gpu =
+        seisfe_gpu::Wgpu::from_adapter(&adapter, seisfe_gpu::wgpu::PrecisionRequest::F32).unwrap();
+    let e = pulse_ensemble(1.5);
+    let c = e.run(&Cpu::new()).unwrap();
+    let g = e.run(&gpu).unwrap();
+    let clear: Vec<usize> = (0..e.len())
+        .filter(|&i| c[i].overturned.is_none() && g[i].overturned.is_none())
+        .filter(|&i| c[i].peak_tilt > 0.05 * e.specs()[i].podium.alpha())
+        .collect();
+    let worst = clear
+        .iter()
+        .map(|&i| (c[i].peak_tilt - g[i].peak_tilt).abs() / c[i].peak_tilt)
+        .fold(0.0, f64::max);
+    let flags = (0..e.len())
+        .filter(|&i| c[i].overturned.is_some() != g[i].overturned.is_some())
+        .count();
+    eprintln!(
+        "podiums, f32 vs f64: peak tilt rel. diff {worst:e} over {} clear survivors, {flags} \
+         overturn flags differ",
+        clear.len()
+    );
+    assert!(clear.len() >= 4, "{}", clear.len());
+    assert!(worst < 1e-3 && flags <= 1, "{worst:e} {flags}");
+}

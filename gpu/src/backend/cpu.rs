@@ -94,7 +94,8 @@ impl Cpu {
                     hist: &mut hist,
                     control,
                 });
-                if let Some(ctl) = control {
+                // a chunk stopped by a cancellation does not count as finished
+                if let Some(ctl) = control.filter(|c| !c.is_cancelled()) {
                     ctl.finished(count);
                 }
                 let states: Vec<SysState> = (0..count).map(|i| c.state(i)).collect();

@@ -19,8 +19,8 @@ struct Params {
 
 const NO_MOTION: u32 = 0xffffffffu;
 const MAX_PIECES: u32 = 20000u;
-const PIECE_TOL: f64 = 1e-7;
-const PI: f64 = 3.141592653589793;
+const PIECE_TOL: real = 1e-7;
+const PI: real = 3.141592653589793;
 const REST: u32 = 0u;
 const NEAR: u32 = 1u;
 const ROCK: u32 = 2u;
