@@ -287,3 +287,36 @@ fn f32_device_tracks_f64_to_single_precision() {
     assert!(worst < 1e-3, "{worst:e}");
     assert!(flags <= e.len() / 50, "{flags}");
 }
+
+#[test]
+fn csv_and_json_read_back_exactly() {
+    let e = column_ensemble(6, 4);
+    let r = e.run(&Cpu::new()).unwrap();
+    let mut out = Vec::new();
+    r.write_csv(&mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 6);
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row.len(), 15);
+        assert_eq!(row[1].parse::<f64>().unwrap(), r.peak_theta[i]);
+        assert_eq!(row[4].parse::<f64>().unwrap(), r.peak_drift[i]);
+        assert_eq!(row[7].parse::<bool>().unwrap(), r.overturned[i]);
+        assert_eq!(row[9].parse::<u32>().unwrap(), r.impacts[i]);
+        assert_eq!(row[12].parse::<f64>().unwrap(), r.final_state[i][2]);
+    }
+    let mut json = Vec::new();
+    r.write_json(&mut json).unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&json).unwrap();
+    for i in 0..6 {
+        assert_eq!(v["peak_theta"][i].as_f64().unwrap(), r.peak_theta[i]);
+        assert_eq!(
+            v["final_state"][i][3].as_f64().unwrap(),
+            r.final_state[i][3]
+        );
+    }
+}

@@ -55,6 +55,36 @@ impl ColumnResult {
         self.peak_drift[i] / self.height[i]
     }
 
+    /// Writes one CSV row per system (header `system,peak_theta,peak_over_alpha,
+    /// peak_theta_time,peak_drift,drift_ratio,peak_drift_time,overturned,overturn_time,
+    /// impacts,final_theta,final_theta_dot,final_u,final_u_dot,final_in_contact`), reals in
+    /// shortest round-trip form, so that the peaks read back exactly (e.g. as the demands
+    /// of [`seisfe_rocking::psdm::fit_demand_model`]).
+    pub fn write_csv(&self, mut w: impl std::io::Write) -> std::io::Result<()> {
+        writeln!(
+            w,
+            "system,peak_theta,peak_over_alpha,peak_theta_time,peak_drift,drift_ratio,peak_drift_time,overturned,overturn_time,impacts,final_theta,final_theta_dot,final_u,final_u_dot,final_in_contact"
+        )?;
+        for i in 0..self.len() {
+            let [th, w_th, u, v] = self.final_state[i];
+            writeln!(
+                w,
+                "{i},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{},{th:e},{w_th:e},{u:e},{v:e},{}",
+                self.peak_theta[i],
+                self.peak_over_alpha(i),
+                self.peak_theta_time[i],
+                self.peak_drift[i],
+                self.drift_ratio(i),
+                self.peak_drift_time[i],
+                self.overturned[i],
+                self.overturn_time[i],
+                self.impacts[i],
+                self.final_in_contact[i]
+            )?;
+        }
+        Ok(())
+    }
+
     /// Writes the whole result as one JSON object with the field names of this struct
     /// (reals in shortest round-trip form, non-finite ones as `null`).
     pub fn write_json(&self, w: impl std::io::Write) -> std::io::Result<()> {
