@@ -37,7 +37,12 @@ fn compare(a: &ColumnResult, b: &ColumnResult) -> (f64, f64, usize) {
 fn cpu_and_wgpu_agree_to_rounding_in_f64() {
     let Some(gpu) = common::device() else { return };
     assert_eq!(gpu.precision(), Precision::F64, "{}", gpu.describe());
-    let e = column_ensemble(400, 21);
+    // every other system with the check-uplift mechanism
+    let (mut specs, motions) = column_cases(400, 21);
+    for s in specs.iter_mut().skip(1).step_by(2) {
+        s.mechanism = ImpactMechanism::CheckUplift;
+    }
+    let e = ColumnEnsemble::new(&specs, motions, options()).unwrap();
     let c = e.run(&Cpu::new()).unwrap();
     let g = e.run(gpu).unwrap();
     let (th, u, flags) = compare(&c, &g);
@@ -73,19 +78,28 @@ fn cpu_and_wgpu_agree_to_rounding_in_f64() {
 
 /// Peak |θ|, peak |u| and overturning of the event-driven solver (rtol 1e-10, output
 /// every 0.05 ms: the column vibrates at up to 30 rad/s after an impact) under the motion the ensemble saw.
-fn reference(col: &FlexibleColumn, motions: &MotionSet, m: usize) -> (f64, f64, Option<f64>) {
+fn reference(
+    col: &FlexibleColumn,
+    mechanism: ImpactMechanism,
+    motions: &MotionSet,
+    m: usize,
+) -> (f64, f64, Option<f64>) {
     let gm = motions.ground_motion(m).unwrap();
     let mut opts = RockingOptions::new(T_END).with_record_breakpoints(&gm);
     opts.output_dt = 5e-5;
-    let r = rock_flexible(col, ImpactMechanism::FullContact, &gm, &opts).unwrap();
+    let r = rock_flexible(col, mechanism, &gm, &opts).unwrap();
     let peak = |k: usize| r.y.iter().map(|y| y[k].abs()).fold(0.0, f64::max);
     (peak(0), peak(2), r.overturned)
 }
 
-#[test]
-fn both_backends_match_the_event_driven_solver_under_pulses() {
-    let n = 240;
-    let (specs, motions) = column_cases(n, 5);
+/// Runs `n` random columns with `mechanism` on both backends against the event-driven
+/// solver: worst relative peak errors of θ and u over survivors, and of the overturning
+/// instants, per backend.
+fn against_reference(n: usize, seed: u64, mechanism: ImpactMechanism) -> Vec<(f64, f64, f64)> {
+    let (mut specs, motions) = column_cases(n, seed);
+    for s in &mut specs {
+        s.mechanism = mechanism;
+    }
     let e = ColumnEnsemble::new(&specs, motions.clone(), options()).unwrap();
     let mut results = vec![e.run(&Cpu::new()).unwrap()];
     if let Some(gpu) = common::device() {
@@ -93,8 +107,9 @@ fn both_backends_match_the_event_driven_solver_under_pulses() {
     }
     let refs: Vec<_> = specs
         .iter()
-        .map(|s| reference(&s.column, &motions, s.motion))
+        .map(|s| reference(&s.column, mechanism, &motions, s.motion))
         .collect();
+    let mut worst = Vec::new();
     for r in &results {
         let (mut th, mut u, mut t_ov) = (0.0f64, 0.0f64, 0.0f64);
         let mut overturned = 0;
@@ -109,14 +124,34 @@ fn both_backends_match_the_event_driven_solver_under_pulses() {
             u = u.max((p_u - r.peak_drift[i]).abs() / p_u);
         }
         eprintln!(
-            "{}: vs event-driven solver, peak theta {th:e}, peak drift {u:e} relative over \
-             {} survivors; overturning instants of {overturned} to {t_ov:e} s",
+            "{mechanism:?}, {}: vs event-driven solver, peak theta {th:e}, peak drift {u:e} \
+             relative over {} survivors; overturning instants of {overturned} to {t_ov:e} s",
             r.backend,
             n - overturned
         );
+        assert!(n - overturned > n / 2, "{overturned}");
+        worst.push((th, u, t_ov));
+    }
+    worst
+}
+
+#[test]
+fn both_backends_match_the_event_driven_solver_under_pulses() {
+    for (th, u, t_ov) in against_reference(240, 5, ImpactMechanism::FullContact) {
         assert!(th < 1e-4 && u < 1e-3, "{th:e} {u:e}");
         assert!(t_ov < 1e-4, "{t_ov:e}");
-        assert!(n - overturned > n / 2, "{overturned}");
+    }
+}
+
+/// Under these pulses the column never satisfies Eq. 4.19 on the new pivot at an impact
+/// (the rocking crate's solver continues rocking after none of its impacts either), so
+/// this checks the check-uplift law's full-contact branch; the new-pivot branch (Eq. 4.26)
+/// is exercised from released states in [`check_uplift_rocks_on_after_impacts_on_both_backends`].
+#[test]
+fn check_uplift_mechanism_matches_the_event_driven_solver() {
+    for (th, u, t_ov) in against_reference(120, 17, ImpactMechanism::CheckUplift) {
+        assert!(th < 1e-4 && u < 1e-3, "{th:e} {u:e}");
+        assert!(t_ov < 1e-4, "{t_ov:e}");
     }
 }
 
@@ -318,5 +353,53 @@ fn csv_and_json_read_back_exactly() {
             v["final_state"][i][3].as_f64().unwrap(),
             r.final_state[i][3]
         );
+    }
+}
+
+#[test]
+fn check_uplift_rocks_on_after_impacts_on_both_backends() {
+    // released rocking on side +1 just before an impact, the deck displaced and moving
+    // towards the other side: Eq. 4.19 holds on the new pivot at the impact,
+    // (2 ξ w_n u' + w_n² u) H < -g (b (m + m_b)/m + u)
+    let mut motions = MotionSet::new(0.005).unwrap();
+    motions
+        .add_pulse(&TypeA::new(0.0, 1.0).unwrap(), 1.0, 3.0)
+        .unwrap();
+    let specs: Vec<ColumnSpec> = (0..32)
+        .map(|i| {
+            let x = i as f64 / 32.0;
+            let col = FlexibleColumn::new(10.0, 3.0, 1.0, 4.0, 0.5, 6.0 + 6.0 * x, 0.02).unwrap();
+            let alpha = col.alpha();
+            // just before an impact: θ small and closing, the deck displaced the other way
+            ColumnSpec::new(col, 0).with_initial([0.01 * alpha, -0.05, -0.05 - 0.05 * x, -0.4])
+        })
+        .collect();
+    let run = |mechanism, backend: &dyn seisfe_gpu::ColumnBackend| {
+        let specs: Vec<ColumnSpec> = specs.iter().map(|s| s.with_mechanism(mechanism)).collect();
+        ColumnEnsemble::new(&specs, motions.clone(), EnsembleOptions::default())
+            .unwrap()
+            .run(backend)
+            .unwrap()
+    };
+    let full = run(ImpactMechanism::FullContact, &Cpu::new());
+    let check = run(ImpactMechanism::CheckUplift, &Cpu::new());
+    // the new-pivot branch fires and changes the response of some of them (7 of 32)
+    let changed = (0..specs.len())
+        .filter(|&i| (full.peak_drift[i] - check.peak_drift[i]).abs() > 1e-6 * full.peak_drift[i])
+        .count();
+    eprintln!(
+        "check uplift: {changed} of {} responses differ from full contact",
+        specs.len()
+    );
+    assert!(changed >= 4, "{changed}");
+    if let Some(gpu) = common::device() {
+        let g = run(ImpactMechanism::CheckUplift, gpu);
+        let (th, u, flags) = compare(&check, &g);
+        eprintln!(
+            "check uplift, {} vs cpu: peak theta {th:e}, drift {u:e}",
+            g.backend
+        );
+        assert!(th < 1e-9 && u < 1e-9 && flags == 0, "{th:e} {u:e} {flags}");
+        assert_eq!(check.impacts, g.impacts);
     }
 }

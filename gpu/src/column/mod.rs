@@ -1,5 +1,6 @@
 //! Ensembles of the deformable rocking column-foundation of Section 4.2.2 (Eq. 4.11-4.27)
-//! with the full-contact impact (Eq. 4.21-4.25): N systems under M ground motions, each
+//! with either impact mechanism (full contact, Eq. 4.21-4.25, or check uplift, Eq. 4.26-4.27):
+//! N systems under M ground motions, each
 //! with its own parameters, initial state, motion and scale, integrated with one
 //! fixed-step scheme ([`scheme`], events located inside the step) on the CPU (rayon
 //! across systems) or on a GPU (`shaders/column.wgsl`, one invocation per system).
@@ -34,12 +35,14 @@ pub trait ColumnBackend {
 /// Illinois iterations (at least 12, `newton_iterations` if more) on re-integration from
 /// the piece's start, the uplift (Eq. 4.19 turning positive), the impact (θ = 0; full
 /// contact after it with Eq. 4.22, or Eq. 4.25 where Eq. 4.22 would create energy, and
-/// immediate uplift where Eq. 4.19 then holds) and overturning (`s θ` at the overturning
+/// immediate uplift where Eq. 4.19 then holds; with the check-uplift mechanism, rocking on
+/// the new pivot by Eq. 4.26 / 4.27 where Eq. 4.19 holds there) and overturning (`s θ` at the overturning
 /// angle, default `atan(b/H)`; the run of that system stops). The peaks of |θ| and |u|
 /// are taken at the ends of every piece and at the re-integrated instants where θ' or u'
 /// changes sign. `max_events_per_step` events in one RK4 step suppress further uplift
-/// for its rest (chattering guard). Options `g` and `rest_velocity` are not used (each
-/// column carries its own g; the full-contact law needs no rest threshold).
+/// for its rest (chattering guard) and make a check-uplift impact one of full contact, as
+/// does a rebound slower than `rest_velocity`. Option `g` is not used (each column carries
+/// its own g).
 #[derive(Debug, Clone)]
 pub struct ColumnEnsemble {
     specs: Vec<ColumnSpec>,
@@ -201,6 +204,8 @@ impl ColumnEnsemble {
             overturn: overturn_angle(&s.column, self.options.overturn),
             max_events: self.options.max_events_per_step,
             iterations: self.iterations(),
+            mechanism: s.mechanism,
+            rest_velocity: self.options.rest_velocity,
         }
     }
 

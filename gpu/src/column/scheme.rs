@@ -2,8 +2,7 @@
 //! backend and the reference that `shaders/column.wgsl` mirrors statement by statement.
 //! The physics is the rocking crate's [`seisfe_rocking::flexible`]: rocking Eq. 4.15-4.16
 //! ([`rocking_accel`]), full contact Eq. 4.17 ([`contact_accel`]), uplift Eq. 4.19
-//! ([`uplift_margin`]), the full-contact impact Eq. 4.22 with the energy fallback Eq. 4.25
-//! ([`impact`] with [`ImpactMechanism::FullContact`]).
+//! ([`uplift_margin`]), the impact laws Eq. 4.21-4.27 ([`impact`]).
 
 use crate::root::illinois;
 use crate::scheme::initial_side;
@@ -23,6 +22,10 @@ pub(crate) struct Consts {
     pub max_events: u32,
     /// Illinois iterations that locate an event.
     pub iterations: u32,
+    /// The impact law.
+    pub mechanism: ImpactMechanism,
+    /// Below this post-impact |θ'| (rad/s), rocking on the new pivot becomes full contact.
+    pub rest_velocity: f64,
 }
 
 /// The state a system carries from step to step.
@@ -154,9 +157,12 @@ impl ColumnState {
     ///   piece's start and the system uplifts there on that side (θ = θ' = 0);
     /// * **rocking** on side `s`: Eq. 4.15-4.16; overturning where `s θ` reaches the
     ///   overturning angle; an impact where θ crosses 0 (or turns back beyond 0 inside the
-    ///   step), located the same way. There the full-contact law applies (θ = θ' = 0,
-    ///   `u'` from Eq. 4.22, or Eq. 4.25 where Eq. 4.22 would create kinetic energy) and the
-    ///   system uplifts at once if Eq. 4.19 holds with the new `u'`. A piece that starts on
+    ///   step), located the same way. There the impact law applies: full contact (θ = θ' =
+    ///   0, `u'` from Eq. 4.22, or Eq. 4.25 where Eq. 4.22 would create kinetic energy) and
+    ///   uplift at once if Eq. 4.19 holds with the new `u'`; or, with
+    ///   [`ImpactMechanism::CheckUplift`] where Eq. 4.19 holds on the new pivot, rocking
+    ///   on it with θ' of Eq. 4.26 (full contact instead at the step's `max_events`-th event
+    ///   or below `rest_velocity`). A piece that starts on
     ///   θ = 0 and ends beyond it with no probe at `h/2, h/4, h/8` on the rocking side (a
     ///   bounce too short to resolve) returns to full contact without an impact.
     /// * after `max_events` events in the step, uplift is suppressed for its rest.
@@ -260,11 +266,22 @@ impl ColumnState {
             self.extrema(&pc, t0, tau, &y0, tau + s, &yc);
             tau += s;
             self.impacts += 1;
-            let out = impact(c, ImpactMechanism::FullContact, side, yc[1], yc[2], yc[3]);
-            self.y = [0.0, 0.0, yc[2], out.u_dot];
-            self.side = 0.0;
-            if events < k.max_events {
-                self.enter_contact(c);
+            let mut out = impact(c, k.mechanism, side, yc[1], yc[2], yc[3]);
+            // chattering or a negligible rebound: full contact, as the rocking crate's solver
+            if out.rocking_side.is_some()
+                && (events >= k.max_events || out.theta_dot.abs() < k.rest_velocity)
+            {
+                out = impact(c, ImpactMechanism::FullContact, side, yc[1], yc[2], yc[3]);
+            }
+            self.y = [0.0, out.theta_dot, yc[2], out.u_dot];
+            match out.rocking_side {
+                Some(s2) => self.side = s2,
+                None => {
+                    self.side = 0.0;
+                    if events < k.max_events {
+                        self.enter_contact(c);
+                    }
+                }
             }
         }
     }

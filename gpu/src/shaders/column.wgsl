@@ -17,9 +17,9 @@ struct Params {
 }
 
 @group(0) @binding(0) var<uniform> P: Params;
-// dt, h
+// dt, h, rest_velocity
 @group(0) @binding(1) var<storage, read> globals: array<real>;
-// 10 per system: m, m_b, I_bc, H, b, wn, xi, g, overturn, scale
+// 12 per system: m, m_b, I_bc, H, b, wn, xi, g, overturn, scale, mechanism, 0
 @group(0) @binding(2) var<storage, read> sys_real: array<real>;
 // 1 per system: motion
 @group(0) @binding(3) var<storage, read> sys_u32: array<u32>;
@@ -44,6 +44,8 @@ var<private> cwn: real;
 var<private> cxi: real;
 var<private> cg: real;
 var<private> overturn: real;
+var<private> mechanism: u32; // 0 FullContact, 1 CheckUplift
+var<private> rest_velocity: real;
 
 // The current piece: mode (pivot side, 0 in full contact), linear ground acceleration.
 var<private> side: real;
@@ -101,17 +103,38 @@ fn rocking_kinetic_energy(s: real, w: real, u: real, ud: real) -> real {
         + 0.5 * cm * ((cb * cb + ch * ch + u * u - 2.0 * s * cb * u) * w * w + ud * ud + 2.0 * ch * w * ud);
 }
 
-// u' after an impact with full contact (Eq. 4.22; Eq. 4.25 where Eq. 4.22 would create
-// kinetic energy), as flexible::impact with ImpactMechanism::FullContact.
-fn impact_u_dot(s1: real, w1: real, u: real, v1: real) -> real {
+fn angular_momentum_numerator(u: real) -> real {
+    return cibc - 2.0 * cmb * cb * cb + cm * (ch * ch + u * u - cb * cb);
+}
+
+// What follows an impact: pivot side (0 in full contact), theta', u'.
+struct Impact {
+    side: real,
+    w: real,
+    ud: real,
+}
+
+// flexible::impact: full contact (Eq. 4.22; Eq. 4.25 where Eq. 4.22 would create kinetic
+// energy), or with mechanism 1 (CheckUplift) rocking on the new pivot where Eq. 4.19
+// holds there (Eq. 4.26; Eq. 4.27 where that would create energy).
+fn impact(mech: u32, s1: real, w1: real, u: real, v1: real) -> Impact {
     let e1 = rocking_kinetic_energy(s1, w1, u, v1);
-    let num = cibc - 2.0 * cmb * cb * cb + cm * (ch * ch + u * u - cb * cb);
-    let v2 = num / (cm * ch) * w1 + v1;
+    let s2 = -s1;
+    if mech == 1u && uplift_margin(s2, u, v1) > 0.0 {
+        let den = cibc + cm * (ch * ch + u * u + cb * cb - 2.0 * s2 * cb * u);
+        let w2 = angular_momentum_numerator(u) / den * w1;
+        let e2 = rocking_kinetic_energy(s2, w2, u, v1);
+        if e2 <= e1 {
+            return Impact(s2, w2, v1);
+        }
+        return Impact(0.0, 0.0, ch * w1 + v1);
+    }
+    let v2 = angular_momentum_numerator(u) / (cm * ch) * w1 + v1;
     let e2 = 0.5 * cm * v2 * v2;
     if e2 > e1 {
-        return ch * w1 + v1;
+        return Impact(0.0, 0.0, ch * w1 + v1);
     }
-    return v2;
+    return Impact(0.0, 0.0, v2);
 }
 
 fn f(v: S, a: real) -> S {
@@ -307,10 +330,13 @@ fn substep(t0: real) {
         extrema(t0, tau, y0, tau + s, yc);
         tau += s;
         impacts += 1u;
-        let ud = impact_u_dot(sd, yc.y, yc.z, yc.w);
-        y = S(0.0, 0.0, yc.z, ud);
-        side = 0.0;
-        if events < P.max_events {
+        var out = impact(mechanism, sd, yc.y, yc.z, yc.w);
+        if out.side != 0.0 && (events >= P.max_events || abs(out.w) < rest_velocity) {
+            out = impact(0u, sd, yc.y, yc.z, yc.w);
+        }
+        y = S(0.0, out.w, yc.z, out.ud);
+        side = out.side;
+        if side == 0.0 && events < P.max_events {
             enter_contact();
         }
     }
@@ -324,17 +350,20 @@ fn column(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let dt = globals[0];
     hsub = globals[1];
+    rest_velocity = globals[2];
+    let sys = 12u * i;
+    cm = sys_real[sys];
+    cmb = sys_real[sys + 1u];
+    cibc = sys_real[sys + 2u];
+    ch = sys_real[sys + 3u];
+    cb = sys_real[sys + 4u];
+    cwn = sys_real[sys + 5u];
+    cxi = sys_real[sys + 6u];
+    cg = sys_real[sys + 7u];
+    overturn = sys_real[sys + 8u];
+    let scale = sys_real[sys + 9u];
+    mechanism = u32(sys_real[sys + 10u]);
     let at = 10u * i;
-    cm = sys_real[at];
-    cmb = sys_real[at + 1u];
-    cibc = sys_real[at + 2u];
-    ch = sys_real[at + 3u];
-    cb = sys_real[at + 4u];
-    cwn = sys_real[at + 5u];
-    cxi = sys_real[at + 6u];
-    cg = sys_real[at + 7u];
-    overturn = sys_real[at + 8u];
-    let scale = sys_real[at + 9u];
     let motion = sys_u32[i];
     let offset = motion_index[2u * motion];
     let len = motion_index[2u * motion + 1u];

@@ -8,8 +8,10 @@ use crate::backend::EnsembleBackend;
 use crate::column::scheme::ColumnState;
 use crate::column::{ColumnBackend, ColumnEnsemble, ColumnResult};
 use crate::error::EnsembleError;
+use seisfe_rocking::flexible::ImpactMechanism;
 
-/// Reals per system in the parameter and state buffers.
+/// Reals per system in the parameter buffer, and in the state buffer.
+const SYS: usize = 12;
 const STRIDE: usize = 10;
 
 /// Mirrors the shader's `Params` (8 u32, 32 bytes).
@@ -43,13 +45,27 @@ impl ColumnBackend for Wgpu {
         let p = self.precision;
         let d = &self.device;
         let n = e.len();
-        let mut sys_real = Vec::with_capacity(STRIDE * n);
+        let mut sys_real = Vec::with_capacity(SYS * n);
         let mut state = Vec::with_capacity(STRIDE * n);
         for (i, s) in e.specs().iter().enumerate() {
             let c = &s.column;
             let k = e.consts(i);
             sys_real.extend_from_slice(&[
-                c.m, c.m_b, c.i_bc, c.height, c.b, c.wn, c.xi, c.g, k.overturn, s.scale,
+                c.m,
+                c.m_b,
+                c.i_bc,
+                c.height,
+                c.b,
+                c.wn,
+                c.xi,
+                c.g,
+                k.overturn,
+                s.scale,
+                match s.mechanism {
+                    ImpactMechanism::FullContact => 0.0,
+                    ImpactMechanism::CheckUplift => 1.0,
+                },
+                0.0,
             ]);
             let st = ColumnState::initial(c, s.initial);
             state.extend_from_slice(&st.y);
@@ -77,7 +93,7 @@ impl ColumnBackend for Wgpu {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let globals = [e.motions().dt(), e.step()];
+        let globals = [e.motions().dt(), e.step(), e.options().rest_velocity];
         let buffers = [
             storage(d, "globals", &real_bytes(&globals, p), false)?,
             storage(d, "systems", &real_bytes(&sys_real, p), false)?,

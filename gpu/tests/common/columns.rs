@@ -22,6 +22,11 @@ pub const SUBSTEPS: u32 = 4;
 /// in [0.06, 0.3] (slenderer systems with light foundations are stiff in θ: the fixed
 /// step then needs more substeps for 1e-4).
 pub fn column_cases(n: usize, seed: u64) -> (Vec<ColumnSpec>, MotionSet) {
+    column_cases_in(n, seed, (8.0, 30.0))
+}
+
+/// [`column_cases`] with w_n in `wn` (rad/s).
+pub fn column_cases_in(n: usize, seed: u64, wn: (f64, f64)) -> (Vec<ColumnSpec>, MotionSet) {
     let mut rng = Rng(seed);
     let mut motions = MotionSet::new(DT).unwrap();
     let levels: Vec<f64> = (0..6).map(|l| 0.1 * G + 0.05 * G * l as f64).collect();
@@ -37,7 +42,7 @@ pub fn column_cases(n: usize, seed: u64) -> (Vec<ColumnSpec>, MotionSet) {
             let motion = (rng.next_u64() % motions.len() as u64) as usize;
             let ap = levels[motion % levels.len()];
             let h = rng.uniform(2.0, 6.0);
-            let wn = rng.uniform(8.0, 30.0);
+            let wn = rng.uniform(wn.0, wn.1);
             let xi = rng.uniform(0.0, 0.05);
             let m = rng.uniform(1.0, 10.0);
             let mb = m * rng.uniform(0.2, 0.6);
