@@ -6,7 +6,7 @@ use std::sync::Arc;
 /// A handle a caller keeps while a backend runs: it counts the systems done and asks the
 /// run to stop. Clones share the same state (pass one to [`crate::Cpu::with_control`] or
 /// [`crate::Wgpu::with_control`], keep one to watch, e.g. from a thread that draws a
-/// progress bar, see [`Control::with_progress_bar`]). Every model (blocks, columns,
+/// progress bar, see [`Control::progress_bar`]). Every model (blocks, columns,
 /// podiums) honours it on both backends.
 #[derive(Debug, Clone, Default)]
 pub struct Control {
@@ -33,7 +33,9 @@ impl Control {
         self.cancelled.load(Ordering::Relaxed)
     }
 
-    /// `(systems finished, systems in the run)` of the current run.
+    /// `(systems finished, systems in the run)` of the current run. On a GPU, where all
+    /// systems advance together, "finished" counts every system in proportion to the
+    /// motion steps dispatched so far.
     pub fn progress(&self) -> (usize, usize) {
         (
             self.done.load(Ordering::Relaxed),

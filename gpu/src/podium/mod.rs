@@ -1,7 +1,9 @@
 //! Ensembles of the 3D wobbling rocking podium of Section 4.4.3 (Eq. 4.38-4.42) under two
-//! horizontal ground motions each, integrated with a fixed-step scheme on the CPU (rayon
-//! across systems; see [`scheme`] for the modes and events, which are those of the rocking
-//! crate's event-driven [`seisfe_rocking::podium::rock_podium`]).
+//! horizontal ground motions each, integrated with a fixed-step scheme (see [`scheme`] for
+//! the modes and events, which are those of the rocking crate's event-driven
+//! [`seisfe_rocking::podium::rock_podium`]) on the CPU (rayon across systems) or on a GPU
+//! (`shaders/podium.wgsl`, one invocation per podium, the same operations; in f64 the same
+//! peaks to rounding outside chattering sequences of micro-impacts).
 
 mod scheme;
 
@@ -17,7 +19,7 @@ use seisfe_rocking::podium::{podium_velocity_ratio, slab_displacement, Podium};
 /// A backend that integrates a [`PodiumEnsemble`]: [`Cpu`], [`crate::Wgpu`] and
 /// [`crate::Backend`].
 pub trait PodiumBackend {
-    /// Integrates every podium with the scheme of [`scheme`].
+    /// Integrates every podium with the fixed-step scheme of [`PodiumEnsemble`].
     fn run_podiums(&self, ensemble: &PodiumEnsemble) -> Result<Vec<PodiumResult>, EnsembleError>;
 }
 
