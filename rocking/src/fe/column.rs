@@ -2,10 +2,12 @@
 //! with lumped masses above a fixed ground node, and the gravity stage.
 
 use super::error::FeError;
-use seisfe_elements::{ElasticBeamColumn, ElasticSection2d, GeomTransf, LineMass};
+use seisfe_elements::{
+    BeamIntegration, ElasticBeamColumn, ElasticSection2d, ForceBeamColumn, GeomTransf, LineMass,
+};
 use seisfe_kernel::{
     Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError, FallbackPolicy, LinearSeries,
-    LoadPattern, ModelError, NodeIdx, NodeTag, Numberer,
+    LoadPattern, ModelError, NodeIdx, NodeTag, Numberer, Section,
 };
 use seisfe_solvers::linear::default_solver;
 use seisfe_solvers::{LoadControl, Newton, NormTest};
@@ -29,6 +31,28 @@ pub struct ColumnModel {
     /// The interface element between the ground node and `base` (spring, fiber section or
     /// impact element).
     pub interface: EleTag,
+    /// Further elements whose `LocalForce` is recorded at every step (the second pivot's
+    /// impact element of [`ImpactRockingColumn::two_pivots`](super::ImpactRockingColumn)).
+    pub recorded: Vec<EleTag>,
+}
+
+/// The beam-columns of a rocking model's column (its body), from the base node up.
+#[derive(Clone, Debug)]
+pub enum ColumnBeams {
+    /// Corotational elastic beams of this section (the builders' default, a quasi-rigid
+    /// block when `E` is large).
+    Elastic(ElasticSection2d),
+    /// Force-based beam-columns (Spacone et al. 1996, OpenSees `forceBeamColumn`) with
+    /// `section` at every point of `integration`: a deformable body such as the fiber shear
+    /// wall of Section 5.2.
+    Force {
+        /// The section (e.g. a fiber section aggregated with a shear spring).
+        section: Box<dyn Section>,
+        /// The integration rule (e.g. Lobatto 5).
+        integration: BeamIntegration,
+        /// Geometric transformation.
+        transf: GeomTransf,
+    },
 }
 
 /// The column of a model: `nel` corotational elastic beams from the base node (tag 2, at
@@ -36,7 +60,7 @@ pub struct ColumnModel {
 pub(crate) struct Column {
     pub height: f64,
     pub nel: usize,
-    pub section: ElasticSection2d,
+    pub beams: ColumnBeams,
     /// Translational mass (x and y) of each column node, base first (length `nel + 1`).
     pub masses: Vec<f64>,
     /// Rotational mass of each column node.
@@ -68,21 +92,11 @@ impl Column {
         }
         d.fix(BASE, &self.base_fixity)?;
         for e in 0..self.nel {
-            let section = self.section;
             add_element(
                 &mut d,
                 EleTag(10 + e as u32),
                 &[node(e), node(e + 1)],
-                |n, c| {
-                    Ok(Box::new(ElasticBeamColumn::new_2d(
-                        n,
-                        c,
-                        2,
-                        section,
-                        GeomTransf::Corotational,
-                        LineMass::None,
-                    )?))
-                },
+                |n, c| self.beams.element(n, c),
             )?;
         }
         Ok(d)
@@ -129,6 +143,35 @@ impl Column {
             base: BASE,
             top: self.top(),
             interface,
+            recorded: Vec::new(),
+        })
+    }
+}
+
+impl ColumnBeams {
+    /// One beam-column between the nodes `n` at `c`.
+    fn element(&self, n: &[NodeIdx], c: &[&[f64]]) -> Result<Box<dyn Element>, ElementError> {
+        Ok(match self {
+            ColumnBeams::Elastic(section) => Box::new(ElasticBeamColumn::new_2d(
+                n,
+                c,
+                2,
+                *section,
+                GeomTransf::Corotational,
+                LineMass::None,
+            )?),
+            ColumnBeams::Force {
+                section,
+                integration,
+                transf,
+            } => Box::new(ForceBeamColumn::new_2d(
+                n,
+                c,
+                2,
+                vec![section.clone()],
+                integration,
+                *transf,
+            )?),
         })
     }
 }

@@ -1,8 +1,9 @@
 //! The deformable rocking body (DRB) of a rigid block (Section 4.3.2(2), Vassiliou et al.
 //! 2017).
 
-use super::column::{add_element, Column, ColumnModel, BASE, GROUND, INTERFACE};
+use super::column::{add_element, Column, ColumnBeams, ColumnModel, BASE, GROUND, INTERFACE};
 use super::error::{count, positive, FeError};
+use super::gazetas::{add_support, HalfSpace, SLAB};
 use crate::rigid::RigidBlock;
 use seisfe_elements::{ElasticSection2d, Orientation, ZeroLengthSection};
 use seisfe_materials::{Fiber, FiberSection2d, ENT};
@@ -17,7 +18,9 @@ const MODEL: &str = "DeformableRockingBody";
 /// translational masses `m / nel` (half at the ends), rotational mass
 /// `ΔI_o = 1/3 m R² sin² α` split over the `nel + 1` nodes. The base node may uplift and
 /// rotate but not slide. No damping: the integrator's numerical damping dissipates the
-/// impacts.
+/// impacts. With a [`DeformableRockingBody::support`] it is the augmented DRB (Section
+/// 4.3.2(3), Fig. 4.26): the interface rests on a massless slab on the springs and dashpots
+/// of a half-space (Gazetas 1983) under the base `2b x thickness`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DeformableRockingBody {
     /// The block (geometry, gravity).
@@ -34,6 +37,8 @@ pub struct DeformableRockingBody {
     pub e_f: f64,
     /// Number of interface fibers (default 101).
     pub n_fibers: usize,
+    /// The half-space under the augmented DRB (default `None`: a fixed rigid ground).
+    pub support: Option<HalfSpace>,
 }
 
 impl DeformableRockingBody {
@@ -47,6 +52,7 @@ impl DeformableRockingBody {
             e_b: 30e9,
             e_f: 30e9,
             n_fibers: 101,
+            support: None,
         })
     }
 
@@ -84,17 +90,25 @@ impl DeformableRockingBody {
 
     /// Builds the model and runs its gravity stage.
     pub fn build(&self) -> Result<ColumnModel, FeError> {
-        let nel = count(MODEL, "nel", self.nel)?;
         let t = positive(MODEL, "thickness", self.thickness)?;
         let width = 2.0 * self.block.b();
+        self.build_with(&ColumnBeams::Elastic(ElasticSection2d {
+            e: positive(MODEL, "E_b", self.e_b)?,
+            a: width * t,
+            iz: t * width.powi(3) / 12.0,
+        }))
+    }
+
+    /// Builds the model with the column's elements made of `beams` instead of elastic beams
+    /// of `E_b` (e.g. the fiber wall of Section 5.3, Figs. 5.8-5.12), and runs its gravity
+    /// stage.
+    pub fn build_with(&self, beams: &ColumnBeams) -> Result<ColumnModel, FeError> {
+        let nel = count(MODEL, "nel", self.nel)?;
+        let t = positive(MODEL, "thickness", self.thickness)?;
         let column = Column {
             height: 2.0 * self.block.h(),
             nel,
-            section: ElasticSection2d {
-                e: positive(MODEL, "E_b", self.e_b)?,
-                a: width * t,
-                iz: t * width.powi(3) / 12.0,
-            },
+            beams: beams.clone(),
             masses: Column::uniform_masses(self.mass, nel),
             rotational_mass: self.rotational_mass() / (nel + 1) as f64,
             base_fixity: [true, false, false],
@@ -105,11 +119,21 @@ impl DeformableRockingBody {
             x: [0.0, 1.0, 0.0],
             yp: [-1.0, 0.0, 0.0],
         };
-        add_element(&mut d, INTERFACE, &[GROUND, BASE], |n, x| {
+        let below = match &self.support {
+            Some(_) => {
+                d.add_node(SLAB, &[0.0, 0.0])?;
+                SLAB
+            }
+            None => GROUND,
+        };
+        add_element(&mut d, INTERFACE, &[below, BASE], |n, x| {
             Ok(Box::new(ZeroLengthSection::new(
                 n, x, 2, 3, section, vertical,
             )?))
         })?;
+        if let Some(soil) = &self.support {
+            add_support(&mut d, soil, self.block.b(), 0.5 * t)?;
+        }
         column.gravity(d, self.block.g(), INTERFACE)
     }
 }

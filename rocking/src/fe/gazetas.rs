@@ -2,7 +2,11 @@
 //! machine-vibration theory (Gazetas 1983, "Analysis of machine foundation vibrations: state
 //! of the art"), the support of the augmented DRB (Section 4.3.2(3), Fig. 4.26).
 
+use super::column::{add_element, GROUND};
 use super::error::{positive, FeError};
+use seisfe_elements::{Orientation, ZeroLength};
+use seisfe_kernel::{Domain, EleTag, NodeTag, UniaxialMaterial};
+use seisfe_materials::{Elastic, Viscous};
 
 const MODEL: &str = "HalfSpace";
 
@@ -99,6 +103,38 @@ impl HalfSpace {
             c_r: 0.4 * rr.powi(4) * z / (1.0 - nu),
         })
     }
+}
+
+/// Tag of the massless foundation slab node of an augmented DRB.
+pub(crate) const SLAB: NodeTag = NodeTag(1000);
+
+/// Tag of the support element between the ground node and the slab.
+const SUPPORT: EleTag = EleTag(3);
+
+/// Adds the support of an augmented DRB (Fig. 4.26): a `zeroLength` element between the
+/// fixed ground node and the slab node [`SLAB`] (which must exist) with the springs
+/// `Elastic(K_h, K_v, K_r)` and the dashpots `Viscous(C_h, C_v, C_r, 1)` of `soil` under a
+/// rectangle `2b x 2l`, on the directions 1, 2, 3.
+pub(crate) fn add_support(d: &mut Domain, soil: &HalfSpace, b: f64, l: f64) -> Result<(), FeError> {
+    let f = soil.rectangular(b, l)?;
+    let mut mats: Vec<Box<dyn UniaxialMaterial>> = Vec::new();
+    for k in [f.k_h, f.k_v, f.k_r] {
+        mats.push(Box::new(Elastic::new(k)?));
+    }
+    for c in [f.c_h, f.c_v, f.c_r] {
+        mats.push(Box::new(Viscous::new(c, 1.0)?));
+    }
+    add_element(d, SUPPORT, &[GROUND, SLAB], |n, x| {
+        Ok(Box::new(ZeroLength::new(
+            n,
+            x,
+            2,
+            3,
+            mats,
+            &[1, 2, 3, 1, 2, 3],
+            Orientation::default(),
+        )?))
+    })
 }
 
 #[cfg(test)]

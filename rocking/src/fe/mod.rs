@@ -23,11 +23,11 @@ mod pier;
 mod run;
 mod spring_model;
 
-pub use column::ColumnModel;
+pub use column::{ColumnBeams, ColumnModel};
 pub use drb::DeformableRockingBody;
 pub use error::FeError;
 pub use gazetas::{FootingImpedance, HalfSpace};
-pub use impact::ImpactRockingColumn;
+pub use impact::{ImpactBody, ImpactRockingColumn};
 pub use impact_ode::{ImpactOdeResponse, ImpactRockingOde};
 pub use pier::{PierModel, RockingPier};
 pub use run::{FeHistory, Scheme, TransientOptions};

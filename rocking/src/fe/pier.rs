@@ -1,19 +1,16 @@
 //! FE models of a flexible rocking column-foundation (the Chen 2017 pier of Section 4.2.3,
 //! Fig. 4.27): the SM, the DRB and the augmented DRB with the deck mass on the top node.
 
-use super::column::{add_element, Column, ColumnModel, BASE, GROUND, INTERFACE};
+use super::column::{add_element, Column, ColumnBeams, ColumnModel, BASE, GROUND, INTERFACE};
 use super::error::{count, positive, FeError};
-use super::gazetas::HalfSpace;
+use super::gazetas::{add_support, HalfSpace, SLAB};
 use super::spring_model::SpringModel;
 use crate::rigid::RigidBlock;
 use seisfe_elements::{ElasticSection2d, Orientation, ZeroLength, ZeroLengthSection};
-use seisfe_kernel::{Domain, EleTag, NodeTag, Rayleigh, RayleighStiffness, UniaxialMaterial};
-use seisfe_materials::{Elastic, ElasticBilin, Fiber, FiberSection2d, Viscous, ENT};
+use seisfe_kernel::{Domain, NodeTag, Rayleigh, RayleighStiffness, UniaxialMaterial};
+use seisfe_materials::{ElasticBilin, Fiber, FiberSection2d, Viscous, ENT};
 
 const MODEL: &str = "RockingPier";
-
-/// Tag of the foundation slab node of the augmented DRB.
-const SLAB: NodeTag = NodeTag(1000);
 
 /// Which FE model of the pier.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -121,7 +118,7 @@ impl RockingPier {
         let column = Column {
             height: self.height,
             nel,
-            section: self.section()?,
+            beams: ColumnBeams::Elastic(self.section()?),
             masses,
             rotational_mass: 0.0,
             base_fixity: match model {
@@ -141,7 +138,7 @@ impl RockingPier {
             PierModel::AugmentedDrb(soil) => {
                 d.add_node(SLAB, &[0.0, 0.0])?;
                 self.add_interface(&mut d, SLAB)?;
-                self.add_support(&mut d, &soil)?;
+                add_support(&mut d, &soil, self.b, self.l)?;
             }
         }
         column.gravity(d, self.g, INTERFACE)
@@ -202,29 +199,6 @@ impl RockingPier {
         add_element(d, INTERFACE, &[below, BASE], |n, x| {
             Ok(Box::new(ZeroLengthSection::new(
                 n, x, 2, 3, section, vertical,
-            )?))
-        })
-    }
-
-    /// Springs and dashpots of the slab on the ground (Gazetas 1983, rectangle `2b x 2l`).
-    fn add_support(&self, d: &mut Domain, soil: &HalfSpace) -> Result<(), FeError> {
-        let f = soil.rectangular(self.b, self.l)?;
-        let mut mats: Vec<Box<dyn UniaxialMaterial>> = Vec::new();
-        for k in [f.k_h, f.k_v, f.k_r] {
-            mats.push(Box::new(Elastic::new(k)?));
-        }
-        for c in [f.c_h, f.c_v, f.c_r] {
-            mats.push(Box::new(Viscous::new(c, 1.0)?));
-        }
-        add_element(d, EleTag(3), &[GROUND, SLAB], |n, x| {
-            Ok(Box::new(ZeroLength::new(
-                n,
-                x,
-                2,
-                3,
-                mats,
-                &[1, 2, 3, 1, 2, 3],
-                Orientation::default(),
             )?))
         })
     }

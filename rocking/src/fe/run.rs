@@ -13,7 +13,8 @@ use seisfe_solvers::{Hht, KrylovNewton, Newmark, Newton, NewtonLineSearch, NormT
 /// Time-stepping scheme of the transient stage.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Scheme {
-    /// Newmark average acceleration (γ = 1/2, β = 1/4).
+    /// Newmark, average acceleration (γ = 1/2, β = 1/4) unless
+    /// [`TransientOptions::newmark_gamma`] says otherwise.
     Newmark,
     /// HHT with OpenSees's `alpha` in [2/3, 1] (`integrator HHT alpha`; 1 = Newmark).
     Hht(f64),
@@ -32,6 +33,10 @@ pub struct TransientOptions {
     pub scheme: Scheme,
     /// Tolerance of the displacement-increment norm test.
     pub tol: f64,
+    /// Newmark's `γ` when `scheme` is [`Scheme::Newmark`] (default 1/2, average
+    /// acceleration), with `β = (γ + 1/2)² / 4`: `γ > 1/2` adds numerical dissipation
+    /// (OpenSees `integrator Newmark γ β`; the "Newmark γ = 1.0" of Figs. 5.7 and 5.11).
+    pub newmark_gamma: f64,
 }
 
 impl TransientOptions {
@@ -42,6 +47,7 @@ impl TransientOptions {
             t_end,
             scheme: Scheme::Newmark,
             tol: 1e-10,
+            newmark_gamma: 0.5,
         }
     }
 }
@@ -65,6 +71,9 @@ pub struct FeHistory {
     pub iterations: Vec<usize>,
     /// The interface element's `LocalForce` response at each step.
     pub interface_force: Vec<Vec<f64>>,
+    /// The first `LocalForce` component of each of [`ColumnModel::recorded`] at each step
+    /// (empty rows when none is recorded).
+    pub recorded_force: Vec<Vec<f64>>,
 }
 
 impl FeHistory {
@@ -87,7 +96,10 @@ impl ColumnModel {
         let t_end = positive(model, "t_end", opts.t_end)?;
         positive(model, "tol", opts.tol)?;
         let integrator: Box<dyn Integrator> = match opts.scheme {
-            Scheme::Newmark => Box::new(Newmark::average_acceleration()),
+            Scheme::Newmark => {
+                let gamma = opts.newmark_gamma;
+                Box::new(Newmark::new(gamma, (gamma + 0.5).powi(2) / 4.0)?)
+            }
             Scheme::Hht(alpha) => Box::new(Hht::new(alpha)?),
         };
         let fallback: Vec<Box<dyn Algorithm>> = vec![
@@ -127,11 +139,18 @@ impl ColumnModel {
         h.u_top.push(d.node_disp(self.top, 0)?);
         h.v_base.push(d.node_disp(self.base, 1)?);
         h.iterations.push(iterations);
-        let force = d
-            .element(self.interface)?
-            .response(&seisfe_kernel::Response::LocalForce)
-            .unwrap_or_default();
-        h.interface_force.push(force);
+        let force = |tag| -> Result<Vec<f64>, FeError> {
+            Ok(d.element(tag)?
+                .response(&seisfe_kernel::Response::LocalForce)
+                .unwrap_or_default())
+        };
+        h.interface_force.push(force(self.interface)?);
+        let recorded = self
+            .recorded
+            .iter()
+            .map(|&tag| Ok(force(tag)?.first().copied().unwrap_or(0.0)))
+            .collect::<Result<Vec<_>, FeError>>()?;
+        h.recorded_force.push(recorded);
         Ok(())
     }
 }

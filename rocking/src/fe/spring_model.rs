@@ -1,7 +1,7 @@
 //! The nonlinear-elastic viscously damped spring model (SM) of a rigid block (Section
 //! 4.3.2(1), Vassiliou et al. 2014).
 
-use super::column::{add_element, Column, ColumnModel, GROUND, INTERFACE};
+use super::column::{add_element, Column, ColumnBeams, ColumnModel, GROUND, INTERFACE};
 use super::error::{count, positive, FeError};
 use crate::rigid::RigidBlock;
 use seisfe_elements::{ElasticSection2d, Orientation, ZeroLength};
@@ -74,6 +74,13 @@ impl SpringModel {
 
     /// Builds the model and runs its gravity stage.
     pub fn build(&self) -> Result<ColumnModel, FeError> {
+        self.build_with(&ColumnBeams::Elastic(self.section))
+    }
+
+    /// Builds the model with the column's elements made of `beams` instead of the elastic
+    /// [`SpringModel::section`] (e.g. the fiber wall of Section 5.3, Figs. 5.6-5.7), and runs
+    /// its gravity stage.
+    pub fn build_with(&self, beams: &ColumnBeams) -> Result<ColumnModel, FeError> {
         let nel = count(MODEL, "nel", self.nel)?;
         positive(MODEL, "theta_y", self.theta_y)?;
         if !(self.c >= 0.0 && self.c.is_finite()) {
@@ -87,7 +94,7 @@ impl SpringModel {
         let column = Column {
             height: 2.0 * self.block.h(),
             nel,
-            section: self.section,
+            beams: beams.clone(),
             masses: Column::uniform_masses(self.mass, nel),
             rotational_mass: self.rotational_mass() / (nel + 1) as f64,
             base_fixity: [true, true, false],

@@ -29,12 +29,12 @@ pub(super) fn entry() -> Entry {
 
 const RECORD: &str = "RSN1120_KOBE_TAK090.AT2";
 /// Story height (in), stories, wall length and thickness (in).
-const HS: f64 = 144.0;
-const STORIES: usize = 9;
-const LW: f64 = 240.0;
-const TW: f64 = 18.0;
+pub(super) const HS: f64 = 144.0;
+pub(super) const STORIES: usize = 9;
+pub(super) const LW: f64 = 240.0;
+pub(super) const TW: f64 = 18.0;
 /// Gravity per floor (kip) and g (in/s^2).
-const W_FLOOR: f64 = 240.0;
+pub(super) const W_FLOOR: f64 = 240.0;
 const G_IN: f64 = 386.089;
 /// The record's accelerations come in m/s^2: to in/s^2.
 const M_TO_IN: f64 = 1.0 / 0.0254;
@@ -54,7 +54,7 @@ fn material(tag: u32) -> Result<FiberMaterial, ValidationError> {
 /// 34.5 x 15 in, 1.5 in cover), 10 #11 per boundary element (5 per face, 8 in apart), the web
 /// with #5 bars at 12 in on both faces; the fiber section aggregated with the Eq. 5.1 shear
 /// spring (`G_eff = 0.04 E_c`, `kappa_s = 5/6`, `A_cv = 240 x 18 in^2`).
-fn section() -> Result<SectionAggregator, ValidationError> {
+pub(super) fn section() -> Result<SectionAggregator, ValidationError> {
     let mut fibers = Vec::new();
     let mut rect = |tag: u32, ny: usize, i: (f64, f64), j: (f64, f64)| {
         let patch = Patch::rect(ny, 1, i, j).map_err(err)?;

@@ -14,8 +14,13 @@ mod fig4_30;
 mod fig4_33;
 mod fig4_36;
 mod fig4_43;
+mod fig5_11;
+mod fig5_14;
 mod fig5_2;
 mod fig5_4;
+mod fig5_6;
+mod fig5_8;
+mod fig5_wall;
 mod table2_3;
 mod table2_4;
 
@@ -51,5 +56,14 @@ pub fn all() -> Vec<Entry> {
         fig4_43::entry_cdf(),
         fig5_2::entry(),
         fig5_4::entry(),
+        fig5_6::entry("fig5.6"),
+        fig5_6::entry("fig5.7"),
+        fig5_8::entry("fig5.8"),
+        fig5_8::entry("fig5.9"),
+        fig5_8::entry("fig5.10"),
+        fig5_11::entry("fig5.11"),
+        fig5_11::entry("fig5.12"),
+        fig5_14::entry("fig5.14"),
+        fig5_14::entry("fig5.15"),
     ]
 }

@@ -7,6 +7,7 @@ mod drb;
 mod impact;
 mod pier;
 mod sm;
+mod wall;
 
 /// Largest |a_i - b_i| over the common length.
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {

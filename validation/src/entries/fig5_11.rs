@@ -1,0 +1,133 @@
+//! Figs. 5.11-5.12: the SM, the DRB and the augmented DRB of the 9-story rocking wall under
+//! El Centro Array #12, 140 x 5, Newmark `γ = 1`, `dt` = 5 ms: rigid (`E_b = 30e7`, Fig.
+//! 5.11) against the analytical rigid block, and flexible (the fiber wall, Fig. 5.12).
+//!
+//! Rigid checks: the onset of rocking as the analytical block (0.05 s), and the text's claim
+//! that the SM and the DRB agree well with it (history up to the analytical peak within 30 %
+//! of it, peak within 15 %); the augmented DRB's numbers are reported. Flexible: there is no
+//! analytical solution; each model's onset of rocking and peak are reported beside the rigid
+//! block's, and the check is the text's claim (3) that the augmented DRB converges with both
+//! Newmark and HHT: HHT(0.67)'s peak within 15 % of Newmark γ = 1's. The text's claims (1)
+//! and (2), that the flexible SM and DRB diverge, are not reproduced: both run through the
+//! record (tabulated). The rigid form takes about a second (quick = full); the flexible
+//! quick form covers the first 12 s.
+
+use super::fig5_6::{inputs, onset_check, peak_checks, row};
+use super::fig5_wall::{
+    block, fe_line, housner, housner_line, record, vs_housner, Model, Run, Wall, E_F,
+};
+use crate::registry::{Entry, RunOptions, ValidationError};
+use crate::report::{Check, Outcome, Plot, Status};
+use serde_json::json;
+
+/// An entry's run function.
+pub(super) type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
+
+/// The entry of `fig5.11` (rigid) or `fig5.12` (flexible).
+pub(super) fn entry(id: &'static str) -> Entry {
+    let (title, run): (&'static str, RunFn) = if id == "fig5.11" {
+        (
+            "SM, DRB, augmented DRB of the rigid 9-story rocking wall, El Centro #12 x 5, vs analytical block",
+            run11,
+        )
+    } else {
+        (
+            "SM, DRB, augmented DRB of the flexible (fiber) 9-story rocking wall, El Centro #12 x 5",
+            run12,
+        )
+    };
+    Entry {
+        id,
+        title,
+        status: Status::Substitute,
+        quick_in_tests: id == "fig5.11",
+        run,
+    }
+}
+
+fn runs(wall: Wall) -> Vec<Run> {
+    [Model::Sm, Model::Drb(E_F), Model::AugmentedDrb]
+        .map(|m| Run::newmark(m, wall, 1.0))
+        .into()
+}
+
+fn run11(o: &RunOptions) -> Result<Outcome, ValidationError> {
+    compare("fig5.11", Wall::Rigid, o)
+}
+
+fn run12(o: &RunOptions) -> Result<Outcome, ValidationError> {
+    compare("fig5.12", Wall::Flexible, o)
+}
+
+/// Quick form of the flexible wall (s).
+const QUICK_FLEX_T: f64 = 12.0;
+
+fn compare(id: &str, wall: Wall, o: &RunOptions) -> Result<Outcome, ValidationError> {
+    let gm = record()?;
+    let t_end = match (o.quick, wall) {
+        (false, _) => gm.duration(),
+        (true, Wall::Rigid) => gm.duration(),
+        (true, Wall::Flexible) => QUICK_FLEX_T,
+    };
+    let an = housner(&gm, t_end)?;
+    let alpha = block()?.slenderness();
+    let t_uplift = an.uplifts.first().map_or(t_end, |u| u.t);
+    let mut plot = housner_line(
+        Plot::new(
+            &format!(
+                "{id}: FE models of the {} 9-story wall, El Centro #12 140 x 5",
+                wall.name()
+            ),
+            "time (s)",
+            "theta / alpha",
+        ),
+        &an,
+    );
+    let mut checks = Vec::new();
+    let mut rows = Vec::new();
+    let mut peaks = Vec::new();
+    for r in runs(wall) {
+        let h = r.run(&gm, t_end)?;
+        let c = vs_housner(&h, &an);
+        match wall {
+            Wall::Rigid => {
+                onset_check(&mut checks, &r.label(), &c);
+                if r.model != Model::AugmentedDrb {
+                    peak_checks(&mut checks, &r.label(), &c);
+                }
+            }
+            Wall::Flexible => {}
+        }
+        rows.push(row(&r, &h, &c, alpha));
+        plot = fe_line(plot, &r.label(), &h, alpha);
+        peaks.push(h.peak());
+    }
+    if wall == Wall::Flexible {
+        // the text's claim (3): the augmented DRB converges with Newmark and with HHT
+        let r = Run::hht(Model::AugmentedDrb, wall, 0.67);
+        let h = r.run(&gm, t_end)?;
+        let c = vs_housner(&h, &an);
+        checks.push(Check::rel(
+            format!(
+                "{}: peak vs Newmark gamma 1's (converges with both integrators)",
+                r.label()
+            ),
+            h.peak() / alpha,
+            peaks[2] / alpha,
+            0.15,
+            "alpha",
+        ));
+        rows.push(row(&r, &h, &c, alpha));
+        plot = fe_line(plot, &r.label(), &h, alpha);
+    }
+    Ok(Outcome {
+        inputs: inputs(t_end, o.quick),
+        checks,
+        plot: Some(plot),
+        tables: json!({
+            "analytical_rigid": {"peak_over_alpha": an.peak_over_alpha(), "first_uplift_s": t_uplift,
+                "impacts": an.impacts.len()},
+            "runs": rows,
+        }),
+    })
+}

@@ -1,0 +1,331 @@
+//! The free-standing 9-story rocking shear wall of Section 5.3 (Figs. 5.5-5.15), shared by
+//! the entries `fig5.6`-`fig5.15`: the wall of `fig5.4` (9 stories x 144 in, 240 x 18 in,
+//! kip-in-s) made to rock on its base with the FE rocking models of Chapter 4 (SM, DRB,
+//! augmented DRB, impact element), rigid (`E_b = 30e7`, elastic beams) or flexible (the
+//! force-based fiber wall of Section 5.2), under El Centro Array #12, 140 x 5, and the
+//! analytical rigid block of the same geometry under the same record.
+//!
+//! Choices the text leaves open (hence `substitute`): the wall's weight, 240 kip per floor
+//! (that of `fig5.4`) spread uniformly over the height as the block the analytical model
+//! assumes (one element per story, `m / 9` per floor node, half at the base and the roof);
+//! the wall's width enters through the rotational-mass correction `ΔI_o` of each model
+//! instead of Fig. 5.5's rigid arms (the same inertia about the pivots); g = 9.81 m/s² in
+//! inches; the Newmark `β = (γ + 1/2)² / 4` for `γ ≠ 1/2`.
+
+use super::eq4_10::err;
+use super::fig5_4::{section, HS, LW, STORIES, TW, W_FLOOR};
+use crate::registry::ValidationError;
+use crate::report::Plot;
+use seisfe::elements::{BeamIntegration, ElasticSection2d, GeomTransf, ImpactRockingParams};
+use seisfe::kernel::{PathSeries, Section};
+use seisfe::motions::{data::data_path, read_record, GroundMotion, G};
+use seisfe::rocking::fe::{
+    ColumnBeams, ColumnModel, DeformableRockingBody, FeHistory, HalfSpace, ImpactBody,
+    ImpactRockingColumn, Scheme, SpringModel, TransientOptions,
+};
+use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, RockingResponse};
+use seisfe::rocking::RockingOptions;
+
+/// Inches per metre.
+const IN_PER_M: f64 = 1.0 / 0.0254;
+/// g in in/s² (the records' 9.81 m/s², so that the FE wall and the analytical block see
+/// the same g).
+pub(super) const G_IN: f64 = G * IN_PER_M;
+/// Scale of the record.
+const SCALE: f64 = 5.0;
+/// Young's modulus of the rigid wall `E_b = 30e7` (Section 5.3).
+pub(super) const E_RIGID: f64 = 30e7;
+
+/// The record, El Centro Array #12, 140 (`H-E12140.AT2`) x 5, in m/s².
+pub(super) fn record() -> Result<GroundMotion, ValidationError> {
+    let gm = read_record(data_path("ground_motions/H-E12140.AT2")?)?;
+    Ok(gm.to_si().scaled(SCALE)?)
+}
+
+/// Half width `b` and half height `h` of the wall (in).
+pub(super) fn half_sizes() -> (f64, f64) {
+    (LW / 2.0, HS * STORIES as f64 / 2.0)
+}
+
+/// The wall as a rigid block in inches, g in in/s².
+pub(super) fn block() -> Result<RigidBlock, ValidationError> {
+    let (b, h) = half_sizes();
+    RigidBlock::new(b, h)
+        .and_then(|blk| blk.with_gravity(G_IN))
+        .map_err(err)
+}
+
+/// The wall's mass (kip s²/in): 240 kip per floor.
+pub(super) fn mass() -> f64 {
+    W_FLOOR * STORIES as f64 / G_IN
+}
+
+/// The analytical rigid block (Housner impacts, `r = 1 - 1.5 sin² α`) under the record over
+/// `t_end`, output every 5 ms.
+pub(super) fn housner(gm: &GroundMotion, t_end: f64) -> Result<RockingResponse, ValidationError> {
+    let (b, h) = half_sizes();
+    let blk = RigidBlock::new(b / IN_PER_M, h / IN_PER_M).map_err(err)?;
+    let mut opts = RockingOptions::new(t_end).with_record_breakpoints(gm);
+    opts.output_dt = 5e-3;
+    rock(&blk, gm, &BlockState::at_rest(0.0), &opts).map_err(err)
+}
+
+/// Rigid (elastic `E_b = 30e7`) or flexible (fiber) wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Wall {
+    /// Elastic beams, `E_b = 30e7` ksi, the gross section 240 x 18 in.
+    Rigid,
+    /// The force-based fiber wall of `fig5.4` (Lobatto 5, Corotational).
+    Flexible,
+}
+
+impl Wall {
+    /// The column's beams.
+    pub fn beams(self) -> Result<ColumnBeams, ValidationError> {
+        Ok(match self {
+            Wall::Rigid => ColumnBeams::Elastic(ElasticSection2d {
+                e: E_RIGID,
+                a: LW * TW,
+                iz: TW * LW.powi(3) / 12.0,
+            }),
+            Wall::Flexible => ColumnBeams::Force {
+                section: Box::new(section()?) as Box<dyn Section>,
+                integration: BeamIntegration::lobatto(5).map_err(err)?,
+                transf: GeomTransf::Corotational,
+            },
+        })
+    }
+
+    /// `rigid` / `flexible`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Wall::Rigid => "rigid",
+            Wall::Flexible => "flexible",
+        }
+    }
+}
+
+/// Which FE rocking model (Section 4.3) with its model parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Model {
+    /// Spring model.
+    Sm,
+    /// DRB with contact stiffness `E_f` (kip/in³).
+    Drb(f64),
+    /// Augmented DRB (`E_f = 30e9`) on the half-space [`soil`].
+    AugmentedDrb,
+    /// Two impact elements (`r`, `C_p`) and the rotational spring (Fig. 5.13).
+    Impact(f64, f64),
+}
+
+/// Contact stiffness of the DRB fibers chosen in Section 5.3: `E_f = 30e9` kip/in³.
+pub(super) const E_F: f64 = 30e9;
+
+/// The augmented DRB's half-space: `ρ = 2.5 t/m³`, `V_s = 1000 m/s`, `ν = 0.3` (those of
+/// `fig4.30`; the text gives none for the wall), in kip-in-s.
+pub(super) fn soil() -> Result<HalfSpace, ValidationError> {
+    // 1 kip s²/in⁴ = (4448.2216 N s² / 0.0254 m) / (0.0254 m)³ in kg/m³
+    let kg_m3 = 4448.2216152605 / 0.0254_f64.powi(4);
+    HalfSpace::new(2.5e3 / kg_m3, 1000.0 * IN_PER_M, 0.3).map_err(err)
+}
+
+/// `θ̇_min` of the impact elements (not given for the wall; the fig4.36 value).
+pub(super) const THETADOT_MIN: f64 = 0.01;
+
+impl Model {
+    /// Builds the model of `wall` (gravity applied).
+    pub fn build(self, wall: Wall) -> Result<ColumnModel, ValidationError> {
+        let blk = block()?;
+        let beams = wall.beams()?;
+        let nel = STORIES;
+        match self {
+            Model::Sm => {
+                let mut sm = SpringModel::new(blk, mass()).map_err(err)?;
+                sm.nel = nel;
+                sm.build_with(&beams)
+            }
+            Model::Drb(_) | Model::AugmentedDrb => {
+                let mut drb = DeformableRockingBody::new(blk, mass()).map_err(err)?;
+                drb.nel = nel;
+                drb.thickness = TW;
+                drb.e_b = E_RIGID;
+                if let Model::Drb(e_f) = self {
+                    drb.e_f = e_f;
+                } else {
+                    drb.e_f = E_F;
+                    drb.support = Some(soil()?);
+                }
+                drb.build_with(&beams)
+            }
+            Model::Impact(r, cp) => {
+                let (b, h) = half_sizes();
+                let mut m = ImpactRockingColumn::new(ImpactRockingParams {
+                    m_b: 0.0,
+                    m_r: mass(),
+                    b,
+                    h,
+                    r_er: r,
+                    r_el: r,
+                    cp,
+                    thetadot_min: THETADOT_MIN,
+                    g: G_IN,
+                });
+                m.nel = nel;
+                m.body = ImpactBody::Uniform;
+                m.two_pivots = true;
+                m.build_with(&beams)
+            }
+        }
+        .map_err(err)
+    }
+}
+
+/// One run: model, wall, integrator settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Run {
+    /// The FE model.
+    pub model: Model,
+    /// Rigid or flexible.
+    pub wall: Wall,
+    /// Integrator.
+    pub scheme: Scheme,
+    /// Newmark's γ (with `Scheme::Newmark`).
+    pub gamma: f64,
+    /// Time step (s).
+    pub dt: f64,
+    /// NormDispIncr tolerance (in).
+    pub tol: f64,
+}
+
+impl Run {
+    /// Newmark `γ`, `dt = 5 ms`, tolerance 1e-8.
+    pub fn newmark(model: Model, wall: Wall, gamma: f64) -> Self {
+        Self {
+            model,
+            wall,
+            scheme: Scheme::Newmark,
+            gamma,
+            dt: 5e-3,
+            tol: 1e-8,
+        }
+    }
+
+    /// HHT `α`, `dt = 5 ms`, tolerance 1e-8.
+    pub fn hht(model: Model, wall: Wall, alpha: f64) -> Self {
+        Self {
+            scheme: Scheme::Hht(alpha),
+            ..Self::newmark(model, wall, 0.5)
+        }
+    }
+
+    /// A label such as `SM rigid Newmark gamma 1 dt 5e-3`.
+    pub fn label(&self) -> String {
+        let model = match self.model {
+            Model::Sm => "SM".to_string(),
+            Model::Drb(e_f) => format!("DRB E_f {e_f:e}"),
+            Model::AugmentedDrb => "augmented DRB".to_string(),
+            Model::Impact(r, cp) => format!("impact r {r} Cp {cp}"),
+        };
+        let scheme = match self.scheme {
+            Scheme::Newmark => format!("Newmark gamma {}", self.gamma),
+            Scheme::Hht(a) => format!("HHT alpha {a}"),
+        };
+        format!(
+            "{model} {} {scheme} dt {:e} tol {:e}",
+            self.wall.name(),
+            self.dt,
+            self.tol
+        )
+    }
+
+    /// Runs it under `gm` (m/s²) for `t_end` seconds.
+    pub fn run(&self, gm: &GroundMotion, t_end: f64) -> Result<FeHistory, ValidationError> {
+        let mut model = self.model.build(self.wall)?;
+        let accel: Vec<f64> = gm.accelerations().iter().map(|a| a * IN_PER_M).collect();
+        let mut opts = TransientOptions::new(self.dt, t_end);
+        opts.scheme = self.scheme;
+        opts.newmark_gamma = self.gamma;
+        opts.tol = self.tol;
+        model
+            .run(Box::new(PathSeries::new(gm.dt(), accel, 1.0)?), &opts)
+            .map_err(err)
+    }
+}
+
+/// An FE history compared with the analytical block.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct VsHousner {
+    /// FE peak / analytical peak.
+    pub peak_ratio: f64,
+    /// max |θ - θ_H| up to `t_window` / analytical peak.
+    pub window_error: f64,
+    /// The window (s): up to the analytical block's peak.
+    pub t_window: f64,
+    /// max |θ - θ_H| over the whole run / analytical peak.
+    pub whole_error: f64,
+    /// First time `|θ| > 0.1 α`: FE and analytical (s; infinite if never).
+    pub onset: (f64, f64),
+}
+
+/// First time `|θ| > 0.1 α` (infinite if never).
+fn onset(t: &[f64], theta: &[f64], alpha: f64) -> f64 {
+    t.iter()
+        .zip(theta)
+        .find(|(_, x)| x.abs() > 0.1 * alpha)
+        .map_or(f64::INFINITY, |(&t, _)| t)
+}
+
+/// Compares `h` with `an` at the FE steps that coincide with the analytical samples.
+pub(super) fn vs_housner(h: &FeHistory, an: &RockingResponse) -> VsHousner {
+    let (an_peak, t_window) = an.peak();
+    let dt_h = an.t[1] - an.t[0];
+    let pairs: Vec<(f64, f64, f64)> = h
+        .t
+        .iter()
+        .zip(&h.theta)
+        .filter_map(|(&t, &a)| {
+            let k = (t / dt_h).round() as usize;
+            ((t - k as f64 * dt_h).abs() < 1e-9 && k < an.theta.len()).then(|| (t, a, an.theta[k]))
+        })
+        .collect();
+    let error = |upto: f64| {
+        pairs
+            .iter()
+            .filter(|p| p.0 <= upto)
+            .fold(0.0f64, |e, p| e.max((p.1 - p.2).abs()))
+            / an_peak
+    };
+    VsHousner {
+        peak_ratio: h.peak() / an_peak,
+        window_error: error(t_window),
+        t_window,
+        whole_error: error(f64::INFINITY),
+        onset: (
+            onset(&h.t, &h.theta, an.alpha),
+            onset(&an.t, &an.theta, an.alpha),
+        ),
+    }
+}
+
+/// The analytical block's rotation / α, every 20 ms, as a plot line.
+pub(super) fn housner_line(plot: Plot, an: &RockingResponse) -> Plot {
+    let pts =
+        an.t.iter()
+            .zip(&an.theta)
+            .step_by(4)
+            .map(|(&t, &x)| (t, x / an.alpha))
+            .collect();
+    plot.line("analytical rigid block", pts)
+}
+
+/// An FE rotation history / α, every 20 ms, as a plot line.
+pub(super) fn fe_line(plot: Plot, label: &str, h: &FeHistory, alpha: f64) -> Plot {
+    let k = ((0.02 / (h.t[1] - h.t[0])).round() as usize).max(1);
+    let pts =
+        h.t.iter()
+            .zip(&h.theta)
+            .step_by(k)
+            .map(|(&t, &x)| (t, x / alpha))
+            .collect();
+    plot.line(label, pts)
+}
