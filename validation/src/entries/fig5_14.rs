@@ -12,7 +12,8 @@
 //! (the text: "the rocking period becomes larger while the impact force becomes smaller"):
 //! the mean duration of the half cycles above 0.01 α longer than the rigid wall's, the mean
 //! peak force of the impacts smaller than the rigid wall's. By Eq. 4.33 an impact's peak
-//! force is `m g / 2 + C_p |θ̇_i|`, so it can only fall with the impact velocity.
+//! force is `m g / 2 + C_p |θ̇_i|`, so it can only fall with the impact velocity. The full
+//! form adds a row with `θ̇_min = 0.1` rad/s (the text gives none; 0.01 is fig4.36's).
 
 use super::fig5_11::RunFn;
 use super::fig5_6::{inputs, onset_check, peak_check, row};
@@ -27,6 +28,10 @@ use serde_json::json;
 /// Restitution factor and `C_p` of Section 5.3.
 const R: f64 = 0.9;
 const CP: f64 = 850.0;
+/// `θ̇_min` (not given for the wall; the fig4.36 value), and the larger one of the
+/// sensitivity rows.
+const THETADOT_MIN: f64 = 0.01;
+const THETADOT_MIN_SENSITIVITY: f64 = 0.1;
 /// Newmark's `γ` (not given; without a damper the spring's stiff pre-uplift branch rings
 /// under average acceleration: 8.8 % of the analytical peak with `γ = 0.6`, 88 % with 1).
 const GAMMA: f64 = 1.0;
@@ -134,7 +139,7 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
     let an = housner(&gm, t_end)?;
     let alpha = block()?.slenderness();
     let t_uplift = an.uplifts.first().map_or(t_end, |u| u.t);
-    let rigid = Run::newmark(Model::Impact(R, CP), Wall::Rigid, GAMMA);
+    let rigid = Run::newmark(Model::Impact(R, CP, THETADOT_MIN), Wall::Rigid, GAMMA);
     let h_rigid = rigid.run(&gm, t_end)?;
     let c_rigid = vs_housner(&h_rigid, &an);
     let mut checks = Vec::new();
@@ -176,7 +181,7 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
         "peak_impact_force_kip": {"right": f_rigid.0, "left": f_rigid.1}, "mean_impact_peak_kip": f_rigid.2, "impacts": f_rigid.3,
         "mean_half_cycle_s": half_rigid, "half_cycles": n_rigid})];
     if flexible {
-        let flex = Run::newmark(Model::Impact(R, CP), Wall::Flexible, GAMMA);
+        let flex = Run::newmark(Model::Impact(R, CP, THETADOT_MIN), Wall::Flexible, GAMMA);
         let h = flex.run(&gm, t_end)?;
         let c = vs_housner(&h, &an);
         let (half, n) = mean_half_cycle(&h, amp);
@@ -205,6 +210,24 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
         plot = housner_line(plot, &an);
         plot = fe_line(plot, "impact model", &h_rigid, alpha);
         plot = force_line(plot, "rigid", &h_rigid);
+    }
+    // sensitivity to θ̇_min (reported): the flexible wall's base vibrates faster than 0.01 rad/s
+    if !o.quick {
+        let walls: &[Wall] = if flexible {
+            &[Wall::Flexible]
+        } else {
+            &[Wall::Rigid]
+        };
+        for &wall in walls {
+            let r = Run::newmark(Model::Impact(R, CP, THETADOT_MIN_SENSITIVITY), wall, GAMMA);
+            let h = r.run(&gm, t_end)?;
+            let c = vs_housner(&h, &an);
+            let (half, n) = mean_half_cycle(&h, amp);
+            let f = peak_force(&h);
+            rows.push(json!({"row": row(&r, &h, &c, alpha),
+                "peak_impact_force_kip": {"right": f.0, "left": f.1}, "mean_impact_peak_kip": f.2, "impacts": f.3,
+                "mean_half_cycle_s": half, "half_cycles": n, "sensitivity": true}));
+        }
     }
     let (an_half, an_n) = {
         let h = FeHistory {

@@ -155,6 +155,7 @@ pub(super) fn row(
     json!({
         "run": r.label(),
         "peak_over_alpha": h.peak() / alpha,
+        "overturned": h.peak() > alpha,
         "peak_vs_analytical": c.peak_ratio,
         "error_up_to_analytical_peak": c.window_error,
         "onset_s": c.onset.0,
@@ -176,7 +177,7 @@ pub(super) fn inputs(t_end: f64, quick: bool) -> serde_json::Value {
         "sm": "ElasticBilin(My/1e-5, 0, 1e-5) + Viscous(c of Eq. 4.31), dI = 4/3 m R^2 sin^2 alpha",
         "drb": "101 ENT(E_f) fibers over 240 x 18 in, dI = 1/3 m R^2 sin^2 alpha",
         "augmented_drb": "DRB (E_f = 30e9) on a massless slab on Gazetas springs/dashpots, rho = 2.5 t/m^3, Vs = 1000 m/s, nu = 0.3 (our choice)",
-        "impact": "two ZeroLengthImpactRocking (one per pivot), r = 0.9, Cp = 850 k-in/(rad s), thetadot_min = 0.01 (our choice), rotational spring My = m g b, dI = 4/3 m b^2",
+        "impact": "two ZeroLengthImpactRocking (one per pivot), r = 0.9, Cp = 850 k-in/(rad s), thetadot_min = 0.01 (our choice, fig4.36's; 0.1 as sensitivity), m_r = m at h = 648 in (the element's point-mass E_ini), rotational spring My = m g b, dI = 4/3 m b^2, Newmark gamma = 1 (our choice)",
         "newmark_beta": "(gamma + 1/2)^2 / 4",
         "duration_s": t_end,
         "quick": quick,

@@ -61,7 +61,8 @@ fn run8(o: &RunOptions) -> Result<Outcome, ValidationError> {
 }
 
 /// The tightest displacement-increment tolerance that converges in double precision on
-/// this model (the text's 1e-16 is below the rounding of displacements of ~1 in).
+/// this model: with the text's 1e-16 the first dynamic step stalls at a norm of 1e-14 to
+/// 3e-14 in (rounding) in Newton, KrylovNewton and NewtonLineSearch alike.
 const TIGHT_TOL: f64 = 1e-12;
 
 fn run9(o: &RunOptions) -> Result<Outcome, ValidationError> {

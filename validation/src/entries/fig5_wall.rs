@@ -114,8 +114,8 @@ pub(super) enum Model {
     Drb(f64),
     /// Augmented DRB (`E_f = 30e9`) on the half-space [`soil`].
     AugmentedDrb,
-    /// Two impact elements (`r`, `C_p`) and the rotational spring (Fig. 5.13).
-    Impact(f64, f64),
+    /// Two impact elements (`r`, `C_p`, `θ̇_min`) and the rotational spring (Fig. 5.13).
+    Impact(f64, f64, f64),
 }
 
 /// Contact stiffness of the DRB fibers chosen in Section 5.3: `E_f = 30e9` kip/in³.
@@ -128,9 +128,6 @@ pub(super) fn soil() -> Result<HalfSpace, ValidationError> {
     let kg_m3 = 4448.2216152605 / 0.0254_f64.powi(4);
     HalfSpace::new(2.5e3 / kg_m3, 1000.0 * IN_PER_M, 0.3).map_err(err)
 }
-
-/// `θ̇_min` of the impact elements (not given for the wall; the fig4.36 value).
-pub(super) const THETADOT_MIN: f64 = 0.01;
 
 impl Model {
     /// Builds the model of `wall` (gravity applied).
@@ -157,7 +154,7 @@ impl Model {
                 }
                 drb.build_with(&beams)
             }
-            Model::Impact(r, cp) => {
+            Model::Impact(r, cp, thetadot_min) => {
                 let (b, h) = half_sizes();
                 let mut m = ImpactRockingColumn::new(ImpactRockingParams {
                     m_b: 0.0,
@@ -167,7 +164,7 @@ impl Model {
                     r_er: r,
                     r_el: r,
                     cp,
-                    thetadot_min: THETADOT_MIN,
+                    thetadot_min,
                     g: G_IN,
                 });
                 m.nel = nel;
@@ -224,7 +221,7 @@ impl Run {
             Model::Sm => "SM".to_string(),
             Model::Drb(e_f) => format!("DRB E_f {e_f:e}"),
             Model::AugmentedDrb => "augmented DRB".to_string(),
-            Model::Impact(r, cp) => format!("impact r {r} Cp {cp}"),
+            Model::Impact(r, cp, tdm) => format!("impact r {r} Cp {cp} thetadot_min {tdm}"),
         };
         let scheme = match self.scheme {
             Scheme::Newmark => format!("Newmark gamma {}", self.gamma),
