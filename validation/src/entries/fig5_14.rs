@@ -14,6 +14,12 @@
 //! peak force of the impacts smaller than the rigid wall's. By Eq. 4.33 an impact's peak
 //! force is `m g / 2 + C_p |θ̇_i|`, so it can only fall with the impact velocity. The full
 //! form adds a row with `θ̇_min = 0.1` rad/s (the text gives none; 0.01 is fig4.36's).
+//!
+//! Finding (fig5.15 fails its period check): on the flexible wall the base's rotation
+//! velocity exceeds `θ̇_min` during small rocking, an impact activates while `|θ| < θ_i`,
+//! its moment (sized by the rigid-body `E_ini`) reverses the motion before `θ = 0`, and,
+//! its sign being fixed at activation, then pushes the wall back until `|θ| > 1.1 θ_i`
+//! (Eq. 4.35): the wall keeps rocking on one pivot only, with a small amplitude.
 
 use super::fig5_11::RunFn;
 use super::fig5_6::{inputs, onset_check, peak_check, row};
