@@ -18,6 +18,9 @@
 //! * [`simulate()`]: exact-discretisation time stepping of a linear model under control;
 //! * [`NoniterativeDesign`]: the noniterative weighted least-squares passive design
 //!   (Eq. 2.41-2.49) with the exact bound-constrained solver [`box_qp()`].
+//! * [`equivalent_linear()`] / [`dominant_frequency()`]: the energy-based equivalent
+//!   stiffness and damping of Eq. 3.10-3.11; [`PerformanceIndex`]: `J*` of Eq. 3.12;
+//!   [`SupportRelative`]: a fixed-support design under multi-support excitation (Eq. 3.2).
 #![warn(missing_docs)]
 // `!(x > 0.0)` is used on purpose: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -28,11 +31,14 @@ pub mod condensation;
 pub mod controlled_alpha_os;
 pub mod controller;
 mod dense;
+pub mod dominant_frequency;
+pub mod equivalent_energy;
 pub mod error;
 pub mod expm;
 pub mod lqr;
 pub mod lyapunov;
 pub mod passive;
+pub mod performance;
 pub mod riccati;
 mod sign;
 pub mod simulate;
@@ -40,20 +46,25 @@ pub mod sliding;
 pub mod smc;
 pub mod stabilisability;
 pub mod state_space;
+pub mod support_relative;
 
 pub use box_qp::{box_qp, BoundState, BoxQpSolution};
 pub use building::ShearBuilding;
 pub use condensation::CondensedModel;
 pub use controlled_alpha_os::{ControlForm, ControlProbe, ControlledAlphaOs};
 pub use controller::{Controller, Measurement};
+pub use dominant_frequency::{dominant_frequency, fourier_amplitude};
+pub use equivalent_energy::{equivalent_linear, EquivalentLinear};
 pub use error::ControlError;
 pub use expm::expm;
 pub use lqr::{LqrController, LqrDesign, OutputMap};
 pub use lyapunov::{lyapunov, LyapunovSolution};
 pub use passive::{EquivalentAverage, NoniterativeDesign, PassiveDesign};
+pub use performance::{Demands, PerformanceIndex};
 pub use riccati::{Care, CareSolution};
 pub use simulate::{simulate, Discretization, Simulation};
 pub use sliding::SlidingSurface;
 pub use smc::{SmcController, SmcParameters};
 pub use stabilisability::check_pbh;
 pub use state_space::StateSpace;
+pub use support_relative::{quasi_static_influence, SupportMotion, SupportRelative};

@@ -4,6 +4,8 @@ mod eq4_10;
 mod fig2_2;
 mod fig2_4;
 mod fig2_9;
+mod fig3_10;
+mod fig3_11;
 mod fig4_13;
 mod fig4_15;
 mod fig4_16;
@@ -18,6 +20,8 @@ mod fig5_2;
 mod fig5_4;
 mod table2_3;
 mod table2_4;
+mod table3_1;
+mod table3_2;
 
 use crate::registry::Entry;
 
@@ -32,6 +36,10 @@ pub fn all() -> Vec<Entry> {
         table2_3::entry(),
         fig2_9::entry(),
         table2_4::entry(),
+        table3_1::entry(),
+        table3_2::entry(),
+        fig3_10::entry(),
+        fig3_11::entry(),
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),
