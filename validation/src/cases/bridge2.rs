@@ -104,6 +104,9 @@ pub const SMC_ALPHA: f64 = 0.3;
 /// SMC sliding margin `delta` (kN t m/s; the text's 100 "kN kg m/s" makes the saturated
 /// Lyapunov term dominate).
 pub const SMC_DELTA: f64 = 1e-3;
+/// Bearing displacement (m) at which the controllers' design model takes the bearings'
+/// secant stiffness.
+pub const DESIGN_BEARING_DISPLACEMENT: f64 = 0.15;
 /// Location names.
 pub const LOCATIONS: [&str; 3] = ["West end", "Pier top", "East end"];
 /// Direction names (0: x, 1: y).
@@ -608,6 +611,20 @@ fn controller(
     })
 }
 
+/// The controllers' design model: the bearings linearised at their secant stiffness at
+/// [`DESIGN_BEARING_DISPLACEMENT`] (the elastic stiffness overstates the force of a yielded
+/// bearing several times).
+fn design_case(case: &Case) -> Case {
+    let bearings = match case.bearings {
+        Bearings::Epp(k, dy) => Bearings::Epp(k * dy / DESIGN_BEARING_DISPLACEMENT.max(dy), dy),
+        ref b => b.clone(),
+    };
+    Case {
+        bearings,
+        ..case.clone()
+    }
+}
+
 /// Runs `case` under `inp` at `substeps` analysis steps per record step.
 pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, ValidationError> {
     let mut d = model(case)?;
@@ -618,7 +635,8 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Validat
     let mut probe = None;
     let integrator: Box<dyn seisfe::kernel::Integrator> = match case.active {
         Some(a) => {
-            let (ss, design, r) = state_space(case)?;
+            let (ss, _, r) = state_space(case)?;
+            let (_, design, _) = state_space(&design_case(case))?;
             let inner = controller(&ss, &design, &r, a)?;
             let supports = SUPPORTS
                 .iter()
@@ -816,6 +834,7 @@ pub fn model_json() -> serde_json::Value {
         "design_damping": {"stiffness_proportional": DESIGN_DAMPING, "at_hz": DESIGN_DAMPING_FREQ, "plus": "SSI dashpots"},
         "lqr": {"form": "output-weighted (Eq. 3.6-3.9): y = [deck center total accelerations; bearing deformations]", "q_a": LQR_Q.0, "q_d_per_bearing": LQR_Q.1, "R_per_actuator": LQR_R, "integration": "alpha-OS, gains folded (Eq. 2.34)"},
         "smc": {"weights": "Section 3.3.1 (1e8 longitudinal bearing displacements, 1e7 transverse abutment bearings, 750 transverse pier bearings, 100 deck center transverse displacement, 1e4 deck longitudinal displacements, 100 deck longitudinal velocities) times SMC_WEIGHT_SCALE, plus 1 on every state", "weight_scale": SMC_WEIGHT_SCALE, "delta": SMC_DELTA, "alpha_star": SMC_ALPHA, "u_max_per_actuator_kN": U_MAX, "integration": "alpha-OS, predictor form, device form Eq. 2.40, excitation term through the support accelerations"},
+        "design_bearing_secant_at_m": DESIGN_BEARING_DISPLACEMENT,
         "controllers_measure": "the dynamic state x - R X_g (R = -K_ss^-1 K_sg), seisfe_control::SupportRelative",
         "passive_integration": "Newmark average acceleration, KrylovNewton",
         "optimal_passive": "linear bearings k_eff (Eq. 3.10) and linear dampers C(Omega) (Eq. 3.11) per location and direction, Omega the dominant frequency of the free-field component's Fourier spectrum",
