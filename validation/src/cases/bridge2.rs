@@ -840,3 +840,41 @@ pub fn model_json() -> serde_json::Value {
         "optimal_passive": "linear bearings k_eff (Eq. 3.10) and linear dampers C(Omega) (Eq. 3.11) per location and direction, Omega the dominant frequency of the free-field component's Fourier spectrum",
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Moving every support of one direction by the same amount moves the whole model
+    /// rigidly: `R 1 = 1` on that direction's DOFs, 0 on the others and on the rotations.
+    #[test]
+    fn quasi_static_influence_is_a_rigid_body_motion() {
+        let (_, _, r) = state_space(&Case::uncontrolled(BEARING.0)).unwrap();
+        for dir in 0..2 {
+            for i in 0..N_EFF {
+                let sum: f64 = (0..3).map(|s| r[(i, 3 * dir + s)]).sum();
+                let expect = if i < 10 && i / 5 == dir { 1.0 } else { 0.0 };
+                assert!((sum - expect).abs() < 1e-9, "dof {i} dir {dir}: {sum}");
+            }
+        }
+    }
+
+    /// The longitudinal isolated mode: the rigid deck (mass `rho 2 L`) on the ten bearings,
+    /// the pier bearings in series with the column and the SSI spring,
+    /// `T = 2 pi sqrt(m / k)` within 2 % (the pier and pile-cap masses shift it slightly).
+    #[test]
+    fn longitudinal_isolation_period() {
+        let (ss, _, _) = state_space(&Case::uncontrolled(BEARING.0)).unwrap();
+        let k = |n: usize| n as f64 * BEARING.0;
+        let pier = 1.0 / (1.0 / k(COUNT[1]) + 1.0 / COLUMN.0 + 1.0 / SSI.0);
+        let k_total = k(COUNT[0]) + k(COUNT[2]) + pier;
+        let m = DECK.3 * 2.0 * SPAN;
+        let t_closed = 2.0 * std::f64::consts::PI * (m / k_total).sqrt();
+        // the lowest eigenvalue of M^-1 K on the longitudinal DOFs (indices 0..5)
+        let mk = Mat::from_fn(5, 5, |i, j| ss.stiffness()[(i, j)] / ss.mass()[(i, i)]);
+        let eig = mk.eigenvalues().unwrap();
+        let w2 = eig.iter().map(|z| z.re).fold(f64::INFINITY, f64::min);
+        let t = 2.0 * std::f64::consts::PI / w2.sqrt();
+        assert!((t - t_closed).abs() < 0.02 * t_closed, "{t} vs {t_closed}");
+    }
+}
