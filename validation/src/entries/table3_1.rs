@@ -102,6 +102,23 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             ));
         }
     }
+    // Figure 3.4: the embankment amplifies the free-field motion at the abutments
+    let pga = |k: &Option<seisfe::motions::integrate::Kinematics>| {
+        k.as_ref().map_or(f64::NAN, |k| {
+            k.acc.iter().fold(0.0f64, |m, a| m.max(a.abs()))
+        })
+    };
+    let mut pgas = Vec::new();
+    for (dir, dname) in DIRECTIONS.iter().enumerate() {
+        let (free, abut) = (pga(&inp.free[dir]), pga(&inp.abutment[dir]));
+        pgas.push(json!({"direction": dname, "free_field_m_s2": free, "abutment_m_s2": abut}));
+        checks.push(Check::at_most(
+            format!("{dname}: abutment PGA above free-field PGA (Figure 3.4)"),
+            free,
+            abut,
+            "m/s^2",
+        ));
+    }
     for (c, what) in [(4, "LQR"), (5, "SMC")] {
         checks.push(Check::at_most(
             format!("{what}: peak force per actuator within 2500 kN (Section 3.3.1)"),
@@ -133,7 +150,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         inputs,
         checks,
         plot: Some(plot),
-        tables: json!({"cases": rows, "dissertation_columns": ["Uncontrolled", "Initial passive", "Optimal passive", "LQR", "SMC"],
+        tables: json!({"cases": rows, "pga": pgas, "dissertation_columns": ["Uncontrolled", "Initial passive", "Optimal passive", "LQR", "SMC"],
             "dissertation_rows": "west end, pier top, east end du (m), a_m (m/s^2), J*"}),
     })
 }
