@@ -5,6 +5,9 @@ use crate::integrator::{carry_unbalance, corrector, predictor, right_hand_side, 
 use crate::linear::DenseLu;
 use seisfe_kernel::{LinearSolver, SparsityPattern};
 
+mod iteration;
+pub use iteration::AccelIteration;
+
 /// A substructure and the effective DOF of each of its interface DOFs.
 pub struct Interface {
     /// The substructure.
@@ -28,7 +31,17 @@ pub struct AlphaOsCoordinator {
     damping: Vec<f64>,
     k_init: Vec<f64>,
     parts: Vec<Interface>,
+    /// Initial stiffness of each part (interface order, column-major).
+    part_k: Vec<Vec<f64>>,
+    /// The iteration on `a_{n+1}` and which parts it re-evaluates.
+    iteration: AccelIteration,
+    iterated: Vec<bool>,
+    last_iterations: usize,
+    /// `M^` (column-major) of the factored `dt`.
+    m_hat: Vec<f64>,
     solver: DenseLu,
+    /// Factorisation of the Newton Jacobian (Eq. 2.22).
+    jacobian: DenseLu,
     factored_dt: Option<f64>,
     pattern: SparsityPattern,
     d: Vec<f64>,
@@ -85,6 +98,7 @@ impl AlphaOsCoordinator {
             return Err(invalid(format!("non-finite mass or damping entry {x}")));
         }
         let mut k_init = vec![0.0; n * n];
+        let mut part_k = Vec::with_capacity(parts.len());
         for p in &parts {
             let s = &p.substructure;
             let m = s.num_dof();
@@ -107,11 +121,16 @@ impl AlphaOsCoordinator {
                     k_init[ga + n * gb] += ks[a + m * b];
                 }
             }
+            part_k.push(ks);
         }
         let pattern =
             SparsityPattern::from_entries(n, (0..n).flat_map(|j| (0..n).map(move |i| (i, j))));
         let mut solver = DenseLu::new();
         solver
+            .analyze(&pattern)
+            .map_err(|e| SubstructureError::Singular(e.to_string()))?;
+        let mut jacobian = DenseLu::new();
+        jacobian
             .analyze(&pattern)
             .map_err(|e| SubstructureError::Singular(e.to_string()))?;
         let z = vec![0.0; n];
@@ -129,8 +148,14 @@ impl AlphaOsCoordinator {
             mass,
             damping,
             k_init,
+            iterated: vec![false; parts.len()],
             parts,
+            part_k,
+            iteration: AccelIteration::Explicit,
+            last_iterations: 0,
+            m_hat: vec![0.0; n * n],
             solver,
+            jacobian,
             factored_dt: None,
             pattern,
             d: z.clone(),
@@ -167,6 +192,57 @@ impl AlphaOsCoordinator {
         &self.parts
     }
 
+    /// Solves each step's acceleration by `iteration` (Eq. 2.19-2.24 or Eq. 3.3-3.5), the
+    /// parts `iterated` (indices into the parts given to [`Self::new`], e.g. the nonlinear
+    /// viscous dampers) evaluated at the corrected `d_{n+1}, v_{n+1}` of every iterate; the
+    /// other parts keep the predictor force plus `K_I (d - d~)` (Eq. 2.5, 2.11). With
+    /// [`AccelIteration::Explicit`] (the default) every part is taken at the predictor.
+    /// Newton needs every iterated part to give its tangent ([`Substructure::tangent`]).
+    ///
+    /// [`Substructure::tangent`]: super::Substructure::tangent
+    pub fn set_iteration(
+        &mut self,
+        iteration: AccelIteration,
+        iterated: &[usize],
+    ) -> Result<(), SubstructureError> {
+        iteration.validate()?;
+        let mut flags = vec![false; self.parts.len()];
+        for &i in iterated {
+            let p = self
+                .parts
+                .get(i)
+                .ok_or_else(|| SubstructureError::Invalid {
+                    object: "alpha-OS coordinator".into(),
+                    reason: format!(
+                        "iterated part {i} does not exist ({} parts)",
+                        self.parts.len()
+                    ),
+                })?;
+            let m = p.substructure.num_dof();
+            let (mut k, mut c) = (vec![0.0; m * m], vec![0.0; m * m]);
+            if matches!(iteration, AccelIteration::Newton { .. })
+                && !p.substructure.tangent(&mut k, &mut c)
+            {
+                return Err(SubstructureError::Invalid {
+                    object: "alpha-OS coordinator".into(),
+                    reason: format!(
+                        "Newton iteration needs the tangent of substructure `{}`, which gives none (use Broyden)",
+                        p.substructure.name()
+                    ),
+                });
+            }
+            flags[i] = true;
+        }
+        self.iteration = iteration;
+        self.iterated = flags;
+        Ok(())
+    }
+
+    /// Iterations of the last step (linear solves for the acceleration; 1 when explicit).
+    pub fn last_iterations(&self) -> usize {
+        self.last_iterations
+    }
+
     /// Starts from rest with the relative acceleration `a0` (effective DOF order) instead of
     /// zero: the consistent start under a force `f(0) != 0` (a record whose first sample is
     /// not zero: `M a0 = f(0)` at rest). Sets `e_0 = M a0` (Eq. 2.6's carried unbalance, as
@@ -199,7 +275,8 @@ impl AlphaOsCoordinator {
             for i in 0..n {
                 let x = i + n * j;
                 let s = self.pattern.slot(i, j).expect("full pattern");
-                self.work.values[s] = self.mass[x] + cc * self.damping[x] + ck * self.k_init[x];
+                self.m_hat[x] = self.mass[x] + cc * self.damping[x] + ck * self.k_init[x];
+                self.work.values[s] = self.m_hat[x];
             }
         }
         self.solver
@@ -235,7 +312,13 @@ impl AlphaOsCoordinator {
         for i in 0..n {
             w.r[i] = f[i] - w.r[i];
         }
-        for p in &mut self.parts {
+        let iterating = self.iteration != AccelIteration::Explicit;
+        for (p, _) in self
+            .parts
+            .iter_mut()
+            .zip(&self.iterated)
+            .filter(|(_, &it)| !(iterating && it))
+        {
             let s = p.substructure.as_mut();
             w.sd.clear();
             w.sv.clear();
@@ -256,9 +339,16 @@ impl AlphaOsCoordinator {
         }
         // the first step: e_0 = M a_0 (zero, or set by `set_initial_acceleration`)
         right_hand_side(alpha, &self.e, &mut w.r);
-        self.solver
-            .solve(&mut w.r)
-            .map_err(|e| SubstructureError::Singular(e.to_string()))?;
+        if iterating {
+            // w.r = b; the iterated parts enter F(a) (Eq. 2.19), solved for a_{n+1}
+            self.last_iterations = self.iterate(dt, t)?;
+        } else {
+            self.solver
+                .solve(&mut w.r)
+                .map_err(|e| SubstructureError::Singular(e.to_string()))?;
+            self.last_iterations = 1;
+        }
+        let w = &mut self.work;
         self.d.copy_from_slice(&w.d);
         self.v.copy_from_slice(&w.v);
         self.a.iter_mut().for_each(|a| *a = 0.0);

@@ -61,6 +61,17 @@ impl DeviceSubstructure {
     }
 }
 
+/// Adds the element matrix `ke` into the `n x n` interface matrix `out` through `map`.
+fn scatter(n: usize, map: &[Option<usize>], ke: &Mat<f64>, out: &mut [f64]) {
+    for (a, ia) in map.iter().enumerate() {
+        for (b, ib) in map.iter().enumerate() {
+            if let (Some(i), Some(j)) = (ia, ib) {
+                out[i + n * j] += ke[(a, b)];
+            }
+        }
+    }
+}
+
 impl Substructure for DeviceSubstructure {
     fn name(&self) -> &str {
         &self.name
@@ -114,15 +125,21 @@ impl Substructure for DeviceSubstructure {
             let m = e.num_dof();
             let mut ke = Mat::<f64>::zeros(m, m);
             e.initial_stiffness(ke.as_mut());
-            for (a, ia) in map.iter().enumerate() {
-                for (b, ib) in map.iter().enumerate() {
-                    if let (Some(i), Some(j)) = (ia, ib) {
-                        k[i + n * j] += ke[(a, b)];
-                    }
-                }
-            }
+            scatter(n, map, &ke, &mut k);
         }
         k
+    }
+    fn tangent(&self, k: &mut [f64], c: &mut [f64]) -> bool {
+        for (e, map) in &self.elements {
+            let m = e.num_dof();
+            let mut ke = Mat::<f64>::zeros(m, m);
+            e.tangent(ke.as_mut());
+            scatter(self.n, map, &ke, k);
+            ke.fill(0.0);
+            e.damping(ke.as_mut());
+            scatter(self.n, map, &ke, c);
+        }
+        true
     }
     fn commit(&mut self) -> Result<(), SubstructureError> {
         for (i, (e, _)) in self.elements.iter_mut().enumerate() {

@@ -29,6 +29,20 @@ pub enum SubstructureError {
     /// The effective matrix of Eq. 2.6 could not be factored.
     #[error("alpha-OS coordinator: effective matrix is singular ({0})")]
     Singular(String),
+    /// The iteration on the acceleration (Eq. 2.24 or Eq. 3.3) did not converge.
+    #[error("alpha-OS coordinator: {method} iteration on the acceleration did not converge at time {time} after {iterations} iterations (residual {residual:e} of scale {scale:e})")]
+    NotConverged {
+        /// `Newton` or `Broyden`.
+        method: &'static str,
+        /// Time of the step.
+        time: f64,
+        /// Iterations done.
+        iterations: usize,
+        /// Largest residual entry `|F(a)|` at the end (force units).
+        residual: f64,
+        /// The force scale the tolerance is relative to.
+        scale: f64,
+    },
     /// An element of a device substructure failed.
     #[error("substructure `{name}`, element {index} at time {time}: {source}")]
     Element {

@@ -9,7 +9,7 @@ mod device;
 mod error;
 mod fe;
 
-pub use coordinator::{AlphaOsCoordinator, Interface};
+pub use coordinator::{AccelIteration, AlphaOsCoordinator, Interface};
 pub use device::{DeviceSubstructure, MappedElement};
 pub use error::SubstructureError;
 pub use fe::FeSubstructure;
@@ -37,4 +37,12 @@ pub trait Substructure: Send {
     fn initial_stiffness(&self) -> Vec<f64>;
     /// Accepts the last trial state.
     fn commit(&mut self) -> Result<(), SubstructureError>;
+    /// Adds the tangent `d r / d d` into `k` and the damping tangent `d r / d v` into `c`
+    /// (both `num_dof() x num_dof()`, column-major, zeroed by the caller) at the last trial.
+    /// Returns `false` (the default) when the substructure cannot give them (a laboratory
+    /// specimen): the Newton iteration of Eq. 2.22-2.24 then refuses it; the Broyden
+    /// iteration (Eq. 3.3-3.5) needs no tangent.
+    fn tangent(&self, _k: &mut [f64], _c: &mut [f64]) -> bool {
+        false
+    }
 }

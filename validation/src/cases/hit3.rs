@@ -18,7 +18,8 @@ use seisfe::kernel::{Element, Integrator, NodeIdx, TimeSeries};
 use seisfe::motions::{data::data_path, read_record, GroundMotion};
 use seisfe::prelude::*;
 use seisfe::solvers::substructure::{
-    AlphaOsCoordinator, DeviceSubstructure, FeSubstructure, Interface, MappedElement,
+    AccelIteration, AlphaOsCoordinator, DeviceSubstructure, FeSubstructure, Interface,
+    MappedElement,
 };
 
 /// Floor masses (kg), bottom up.
@@ -251,6 +252,24 @@ impl History {
     }
 }
 
+/// Iterations on the acceleration of a partitioned run (1 per step when explicit).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Iterations {
+    /// Steps.
+    pub steps: usize,
+    /// Largest count of one step.
+    pub most: usize,
+    /// Sum over the steps.
+    pub total: usize,
+}
+
+impl Iterations {
+    /// Mean per step.
+    pub fn mean(&self) -> f64 {
+        self.total as f64 / self.steps.max(1) as f64
+    }
+}
+
 /// The record (SI units).
 pub fn record() -> Result<GroundMotion, ValidationError> {
     Ok(read_record(data_path(&format!(
@@ -261,6 +280,10 @@ pub fn record() -> Result<GroundMotion, ValidationError> {
 /// The monolithic model (frame and devices in one kernel domain) under `record` for
 /// `t_end` with steps `dt`, integrated by `integrator` with Krylov-Newton (as the OpenSees
 /// reference runs of `table2.3` with dampers; the damper tangent is unbounded at v = 0).
+/// Converged on the unbalance (`1e-4` N: 2.5e-6 of the peak story force, 5e-6 m/s^2 of floor acceleration; tighter is not reached where Newton cycles on the `sqrt(v)` damper near `v = 0`): an increment test is fooled at rest, where the
+/// damper tangent `alpha c minVel^(alpha - 1)` makes every Newton increment tiny while the
+/// force is still wrong (with `NormDispIncr 1e-12` the first step's floor-1 acceleration
+/// was off by 5 % of the peak: the failure `fig2.7` had).
 pub fn monolithic(
     s: Strategy,
     record: &GroundMotion,
@@ -278,10 +301,13 @@ pub fn monolithic(
             Box::new(Newton::default()),
             Box::new(NewtonLineSearch::default()),
         ],
-        test: Box::new(NormTest::norm_disp_incr(1e-12, 50)?),
+        test: Box::new(NormTest::norm_unbalance(1e-4, 100)?),
         solver: Box::new(DenseLu::new()),
         numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
+        policy: FallbackPolicy {
+            max_halvings: 8,
+            ..FallbackPolicy::default()
+        },
     });
     let steps = (t_end / dt).round() as usize;
     let n = s.levels();
@@ -305,29 +331,36 @@ pub fn monolithic(
 }
 
 /// The partitioned model: the frame as an [`FeSubstructure`] (massless kernel domain, every
-/// level DOF at the interface), the devices as a [`DeviceSubstructure`], masses, damping
-/// and the ground force `-M iota a_g` in the [`AlphaOsCoordinator`] (alpha-OS, `alpha`).
+/// level DOF at the interface), the devices as [`DeviceSubstructure`]s (the rate-independent
+/// ones, and the nonlinear viscous dampers apart), masses, damping and the ground force
+/// `-M iota a_g` in the [`AlphaOsCoordinator`] (alpha-OS, `alpha`). With `iteration` other
+/// than [`AccelIteration::Explicit`] the viscous dampers are iterated on the acceleration
+/// (Eq. 2.19-2.24 or Eq. 3.3-3.5), the other parts stay at the predictor. Returns the
+/// history and the iteration counts.
 pub fn partitioned(
     s: Strategy,
     record: &GroundMotion,
     alpha: f64,
+    iteration: AccelIteration,
     dt: f64,
     t_end: f64,
-) -> Result<History, ValidationError> {
+) -> Result<(History, Iterations), ValidationError> {
     let n = s.levels();
     let interface: Vec<(NodeTag, usize)> = (0..n).map(|l| (level_node(l), 0)).collect();
     let frame =
         FeSubstructure::new("frame", domain(s, &frame_parts(s), None)?, &interface).map_err(err)?;
-    let devices: Vec<MappedElement> = device_parts(s)
-        .into_iter()
-        .map(|(kind, i, j)| {
-            Ok((
-                element(kind, &[NodeIdx(0), NodeIdx(1)])?,
-                vec![dof_of(i), dof_of(j)],
-            ))
-        })
-        .collect::<Result<_, ValidationError>>()?;
-    let devices = DeviceSubstructure::new("devices", n, devices).map_err(err)?;
+    let (mut devices, mut dampers): (Vec<MappedElement>, Vec<MappedElement>) = (vec![], vec![]);
+    for (kind, i, j) in device_parts(s) {
+        let e = (
+            element(kind, &[NodeIdx(0), NodeIdx(1)])?,
+            vec![dof_of(i), dof_of(j)],
+        );
+        if matches!(kind, Kind::Viscous) {
+            dampers.push(e);
+        } else {
+            devices.push(e);
+        }
+    }
     let m = masses(s);
     let mut mass = vec![0.0; n * n];
     for (l, &ml) in m.iter().enumerate() {
@@ -335,23 +368,25 @@ pub fn partitioned(
     }
     let damping: Vec<f64> = mass.iter().map(|x| x * rayleigh_a0()).collect();
     let all: Vec<usize> = (0..n).collect();
-    let mut co = AlphaOsCoordinator::new(
-        alpha,
-        n,
-        mass,
-        damping,
-        vec![
-            Interface {
-                substructure: Box::new(frame),
-                dofs: all.clone(),
-            },
-            Interface {
-                substructure: Box::new(devices),
-                dofs: all,
-            },
-        ],
-    )
-    .map_err(err)?;
+    let mut parts = vec![Interface {
+        substructure: Box::new(frame),
+        dofs: all.clone(),
+    }];
+    let mut iterated = vec![];
+    for (name, set) in [("devices", devices), ("dampers", dampers)] {
+        if set.is_empty() {
+            continue;
+        }
+        if name == "dampers" {
+            iterated.push(parts.len());
+        }
+        parts.push(Interface {
+            substructure: Box::new(DeviceSubstructure::new(name, n, set).map_err(err)?),
+            dofs: all.clone(),
+        });
+    }
+    let mut co = AlphaOsCoordinator::new(alpha, n, mass, damping, parts).map_err(err)?;
+    co.set_iteration(iteration, &iterated).map_err(err)?;
     let ag = ground_acceleration_series(record, 1.0)?;
     co.set_initial_acceleration(&vec![-ag.factor(0.0); n])
         .map_err(err)?;
@@ -359,6 +394,10 @@ pub fn partitioned(
     let mut h = History::new(n);
     let mut f = vec![0.0; n];
     let mut acc = vec![0.0; n];
+    let mut its = Iterations {
+        steps,
+        ..Iterations::default()
+    };
     for k in 1..=steps {
         let t = k as f64 * dt;
         let g = ag.factor(t);
@@ -366,10 +405,12 @@ pub fn partitioned(
             f[l] = -m[l] * g;
         }
         co.step(dt, &f).map_err(err)?;
+        its.most = its.most.max(co.last_iterations());
+        its.total += co.last_iterations();
         for (x, &a) in acc.iter_mut().zip(co.acceleration()) {
             *x = a + g;
         }
         h.push(s, co.time(), co.displacement(), &acc);
     }
-    Ok(h)
+    Ok((h, its))
 }

@@ -2,9 +2,11 @@
 //! against the whole model, for (a) base isolation, (b) an MR damper, (c) nonlinear viscous
 //! dampers in every story, (d) isolation plus a damper at the first floor (Section 2.4).
 //!
-//! Partitioned: the frame as an FE substructure (kernel domain), the devices as a device
-//! substructure, masses and damping in the alpha-OS coordinator (UI-SIMCOR, Eq. 2.2-2.11;
-//! device forces from the predictor, no iteration). Monolithic: frame and devices in one
+//! Partitioned: the frame as an FE substructure (kernel domain), the devices as device
+//! substructures, masses and damping in the alpha-OS coordinator (UI-SIMCOR, Eq. 2.2-2.11;
+//! rate-independent device forces from the predictor; the nonlinear viscous dampers of (c)
+//! and (d) iterated on the acceleration by Newton, Eq. 2.19-2.24, as Section 2.3.3 does;
+//! Broyden, Eq. 3.3-3.5, and the plain explicit scheme run beside it). Monolithic: frame and devices in one
 //! kernel domain, Newmark average acceleration with Krylov-Newton. Checked: the drift and the
 //! absolute acceleration of every level within 2 % of the monolithic peak at every step; and
 //! the sharper check, the partitioned run against the kernel's own alpha-OS on the whole
@@ -22,6 +24,7 @@ use crate::cases::hit3::{self, History, Strategy};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::prelude::*;
+use seisfe::solvers::substructure::AccelIteration;
 use serde_json::json;
 
 /// alpha of the alpha-OS runs (UI-SIMCOR's usual small numerical damping).
@@ -78,27 +81,30 @@ pub(super) fn entry_d() -> Entry {
     entry(
         "fig2.7",
         "Hybrid vs whole model: 3-story frame, isolation plus nonlinear damper",
-        // the first-floor acceleration stays 3 % apart (does not converge with dt, see
-        // `step_of`): a known failure, kept out of `cargo test`
-        false,
+        true,
         |o| run(Strategy::IsolationDamper, o),
     )
 }
 
-/// Time step per strategy (s). The partitioned run takes the device forces at the predictor
-/// velocity (UI-SIMCOR), so with rate-dependent devices it approaches the monolithic one as
-/// dt -> 0, slowly for the `alpha = 0.5` damper (force error `~ c sqrt(dt |a|)` at velocity
-/// reversals). Quick runs (5 s) measured, max acceleration difference / peak: isolation
-/// 1.9e-2 at 1e-3, 9.6e-3 at 5e-4 (O(dt), the alpha shift); MR 8.7e-2 at 1e-3, 9.8e-3 at
-/// 1e-4; viscous 3.4e-1 at 2e-3, 2.3e-2 at 1e-4, 1.5e-2 at 2.5e-5; isolation + damper
-/// (first floor, damper to the ground) 2.3e-1 at 2e-3, 6.7e-2 at 5e-4, 5.4e-2 at 2.5e-5:
-/// not converging below 2 % (a known failure of `fig2.7`, drifts agree to 4e-4).
+/// Time step per strategy (s). Rate-independent devices are taken at the predictor
+/// (UI-SIMCOR): O(dt) from the alpha shift. Quick runs (5 s) measured, max acceleration
+/// difference / peak against Newmark: isolation 1.9e-2 at 1e-3, 9.6e-3 at 5e-4; MR 8.7e-2
+/// at 1e-3, 9.8e-3 at 1e-4. The viscous dampers (alpha = 0.5) at the predictor velocity
+/// (explicit) err by `~ c sqrt(gamma dt |a|)` at every velocity reversal: isolation +
+/// damper 9.9e-2 at 1e-3, 3.2e-2 at 2e-4; viscous 1.7e-1 at 1e-3, 3.7e-2 at 2e-4. Newton
+/// on the acceleration (Eq. 2.19-2.24) removes it: 2.3e-2 at 1e-3, 9.7e-3 at 2e-4 (isolation
+/// + damper); 1.2e-2 at 1e-3, 5.8e-3 at 2e-4 (viscous), Broyden the same to 1e-9.
 fn step_of(s: Strategy) -> f64 {
     match s {
         Strategy::Isolation => 5.0e-4,
         Strategy::MrDamper => 1.0e-4,
-        Strategy::ViscousDampers | Strategy::IsolationDamper => 2.5e-5,
+        Strategy::ViscousDampers | Strategy::IsolationDamper => 2.0e-4,
     }
+}
+
+/// Whether the strategy has nonlinear viscous dampers (iterated on the acceleration).
+fn has_dampers(s: Strategy) -> bool {
+    matches!(s, Strategy::ViscousDampers | Strategy::IsolationDamper)
 }
 
 /// Largest |a - b| over all steps of every level, per level, as a fraction of the peak |b|.
@@ -139,7 +145,11 @@ fn run(s: Strategy, opts: &RunOptions) -> Result<Outcome, ValidationError> {
         dt,
         t_end,
     )?;
-    let part = hit3::partitioned(s, &record, ALPHA, dt, t_end)?;
+    let (part, part_its) = if has_dampers(s) {
+        hit3::partitioned(s, &record, ALPHA, AccelIteration::newton(), dt, t_end)?
+    } else {
+        hit3::partitioned(s, &record, ALPHA, AccelIteration::Explicit, dt, t_end)?
+    };
     let mono_os = hit3::monolithic(s, &record, Box::new(AlphaOs::new(ALPHA)?), dt, t_end)?;
     let mut checks = Vec::new();
     let mut peaks = Vec::new();
@@ -164,6 +174,36 @@ fn run(s: Strategy, opts: &RunOptions) -> Result<Outcome, ValidationError> {
         (d, a)
     };
     let (d, a) = compare(&mut checks, "monolithic Newmark", &mono, TOL);
+    let mut iteration = json!(null);
+    if has_dampers(s) {
+        let (broyden, b_its) =
+            hit3::partitioned(s, &record, ALPHA, AccelIteration::broyden(), dt, t_end)?;
+        let (explicit, _) =
+            hit3::partitioned(s, &record, ALPHA, AccelIteration::Explicit, dt, t_end)?;
+        let worst = |x: &[(f64, f64)]| x.iter().fold(0.0f64, |m, v| m.max(v.0));
+        let nb = worst(&differences(&broyden.acc, &part.acc));
+        checks.push(Check::at_most(
+            "Broyden vs Newton iteration: max |abs. accel difference| / peak",
+            nb,
+            1e-6,
+            "-",
+        ));
+        let ex = worst(&differences(&explicit.acc, &mono.acc));
+        let nw = worst(&a);
+        // Section 2.3.3: the iteration removes the error of the damper force taken at the
+        // predictor velocity
+        checks.push(Check::at_most(
+            "Newton-iterated error below half the explicit (predictor-force) error",
+            nw,
+            ex / 2.0,
+            "-",
+        ));
+        iteration = json!({
+            "newton": {"mean_iterations": part_its.mean(), "max_iterations": part_its.most, "max_accel_diff_over_peak_vs_newmark": nw},
+            "broyden": {"mean_iterations": b_its.mean(), "max_iterations": b_its.most, "max_accel_diff_over_peak_vs_newton": nb},
+            "explicit": {"max_accel_diff_over_peak_vs_newmark": ex},
+        });
+    }
     // rate-independent devices: the partitioned and the kernel's alpha-OS solve the same
     // equations (round-off); rate-dependent: the kernel's alpha-OS puts the device damping
     // tangent into the effective matrix (unbounded for alpha = 0.5 at v = 0), a different
@@ -229,11 +269,15 @@ fn run(s: Strategy, opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 "nonlinear_damper_table_2_1": {"c": hit3::DAMPER.0, "alpha": hit3::DAMPER.1},
                 "mr_damper": format!("Spencer et al. 1997 in m, x0 = 0, constant {} V: {:?}", hit3::MR_VOLTS, hit3::mr_params()),
             },
-            "partitioned": "FeSubstructure (frame, massless) + DeviceSubstructure, AlphaOsCoordinator",
-            "monolithic": "one kernel domain, Newmark average acceleration, Krylov-Newton, |du| < 1e-12",
+            "partitioned": if has_dampers(s) {
+                "FeSubstructure (frame, massless) + DeviceSubstructures, AlphaOsCoordinator, viscous dampers iterated by Newton (Eq. 2.19-2.24)"
+            } else {
+                "FeSubstructure (frame, massless) + DeviceSubstructure, AlphaOsCoordinator (explicit)"
+            },
+            "monolithic": "one kernel domain, Newmark average acceleration, Krylov-Newton, |unbalance| < 1e-4 N",
         }),
         checks,
         plot: Some(plot),
-        tables: json!({ "levels": peaks }),
+        tables: json!({ "levels": peaks, "acceleration_iteration": iteration }),
     })
 }
