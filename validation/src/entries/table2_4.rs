@@ -14,9 +14,11 @@ use seisfe_control::{EquivalentAverage, NoniterativeDesign, ShearBuilding};
 use serde_json::json;
 
 /// Table 2.4 as printed (MN(s/m)^0.5).
-const LC_ROW: [f64; 8] = [5.5, 5.8, 5.0, 4.4, 2.9, 1.7, 1.0, 0.6];
-const SMC_ROW: [f64; 8] = [13.3, 9.6, 5.1, 8.5, 9.9, 8.9, 7.7, 5.4];
-const GENETIC_ROW: [f64; 8] = [12.4, 9.7, 7.9, 7.1, 6.5, 6.4, 8.3, 8.0];
+pub(super) const LC_ROW: [f64; 8] = [5.5, 5.8, 5.0, 4.4, 2.9, 1.7, 1.0, 0.6];
+/// Table 2.4, passive control SMC.
+pub(super) const SMC_ROW: [f64; 8] = [13.3, 9.6, 5.1, 8.5, 9.9, 8.9, 7.7, 5.4];
+/// Table 2.4, hybrid genetic (Xie et al. 2018).
+pub(super) const GENETIC_ROW: [f64; 8] = [12.4, 9.7, 7.9, 7.1, 6.5, 6.4, 8.3, 8.0];
 /// Upper bound of `c_d` (kN (s/m)^0.5).
 const C_MAX: f64 = 50_000.0;
 
@@ -43,7 +45,10 @@ fn design_problem() -> Result<NoniterativeDesign, ValidationError> {
     NoniterativeDesign::new(h.as_ref(), t_s.as_ref(), t_d.as_ref(), 0.5).map_err(other)
 }
 
-fn noniterative(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
+/// The noniterative design (Eq. 2.41-2.49, `beta = 1`, `W = I`) from an active run, with
+/// the error in DOF space (Eq. 2.41 as printed: `H = T_s^T` maps the story actuators to
+/// the floors, the damper forces enter as `T_d^T f_d`).
+pub(super) fn noniterative(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
     let mut d = design_problem()?;
     let last = h.t.len() - 1;
     for k in 0..=last {
@@ -56,7 +61,31 @@ fn noniterative(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
         .c_d)
 }
 
-fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, ValidationError> {
+/// The same design with the error in story (actuator) space, `Err = -U - diag(c_d) |v_s|^a
+/// sgn v_s` over the story velocities `v_s = T_d x'` (`H = T_d = I`): each damper fitted
+/// to its own story's actuator force.
+pub(super) fn noniterative_story(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
+    let eye = Mat::<f64>::identity(8, 8);
+    let t_s = Mat::<f64>::zeros(8, 0);
+    let mut d =
+        NoniterativeDesign::new(eye.as_ref(), t_s.as_ref(), eye.as_ref(), 0.5).map_err(other)?;
+    let t_d = ShearBuilding::table_2_2().drift_matrix();
+    let last = h.t.len() - 1;
+    for k in 0..=last {
+        let w = if k == 0 || k == last { dt / 2.0 } else { dt };
+        let v: Vec<f64> = (0..8)
+            .map(|i| (0..8).map(|j| t_d[(i, j)] * h.vel[k][j]).sum())
+            .collect();
+        d.add_sample(w, &h.control[k], &[], &v, None)
+            .map_err(other)?;
+    }
+    Ok(d.solve((&[], &[]), (&[0.0; 8], &[C_MAX; 8]))
+        .map_err(other)?
+        .c_d)
+}
+
+/// The equivalent-average design (Eq. 2.50-2.51) over `window` (s).
+pub(super) fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, ValidationError> {
     let d = design_problem()?;
     let mut avg = EquivalentAverage::new(8, window).map_err(other)?;
     for k in 0..h.t.len() {
@@ -66,7 +95,8 @@ fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, ValidationError>
     avg.solve(&[0.0; 8], &[C_MAX; 8]).map_err(other)
 }
 
-fn mn(c: &[f64]) -> Vec<f64> {
+/// kN (s/m)^0.5 to MN (s/m)^0.5.
+pub(super) fn mn(c: &[f64]) -> Vec<f64> {
     c.iter().map(|x| x / 1000.0).collect()
 }
 
@@ -83,6 +113,14 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
         (
             "Passive control SMC (noniterative)",
             noniterative(&smc, dt)?,
+        ),
+        (
+            "Passive control LC (noniterative, story-space error)",
+            noniterative_story(&lqr, dt)?,
+        ),
+        (
+            "Passive control SMC (noniterative, story-space error)",
+            noniterative_story(&smc, dt)?,
         ),
         (
             "Equivalent average SMC (whole record)",
