@@ -1,6 +1,7 @@
 //! The entries, one file per figure or table.
 
 mod eq4_10;
+mod fig2_10;
 mod fig2_2;
 mod fig2_4;
 mod fig2_9;
@@ -32,6 +33,10 @@ pub fn all() -> Vec<Entry> {
         table2_3::entry(),
         fig2_9::entry(),
         table2_4::entry(),
+        fig2_10::entry_10(),
+        fig2_10::entry_11(),
+        fig2_10::entry_12(),
+        fig2_10::entry_13(),
         eq4_10::entry(),
         fig4_13::entry(),
         fig4_15::entry(),
