@@ -5,6 +5,12 @@
 //! responses of the passive designs; the SMC run with the first story's stiffness and
 //! yield drift disturbed by 10 % (Figure 2.13). No weakening (`beta = 1`: the text designs
 //! dampers only). The hybrid-genetic row (Xie et al. 2018) is shown for reference.
+//!
+//! Our coefficients differ from the printed rows by a story-dependent factor (reported in
+//! `table_over_ours`: LC 0.59-9.2 in the DOF-space form of Eq. 2.41, SMC 2.2-16.6; with the
+//! error in story space 0.42-2.2 and 0.81-2.8), so not by a unit or factor convention (one
+//! constant): the control-force histories differ (the LQR weight scale is not stated in
+//! the text, see `LQR_R_SCALE`) and the text does not state its `W(t)`.
 
 use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
 use crate::registry::{Entry, RunOptions, ValidationError};
@@ -93,6 +99,11 @@ pub(super) fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, Valid
             .map_err(other)?;
     }
     avg.solve(&[0.0; 8], &[C_MAX; 8]).map_err(other)
+}
+
+/// `table[i] / (ours[i] in MN)` per story.
+fn ratio(table: &[f64], ours: &[f64]) -> Vec<f64> {
+    table.iter().zip(mn(ours)).map(|(t, o)| t / o).collect()
 }
 
 /// kN (s/m)^0.5 to MN (s/m)^0.5.
@@ -226,6 +237,14 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "smc_disturbed_drift_ratio_pct": d1,
             "smc_disturbed_max_rel_change": worst,
             "lqr_drift_ratio_pct": drift_ratio(&lqr),
+            // Table 2.4 / ours, story by story: a unit or factor convention (MN vs kN,
+            // (s/cm)^0.5 vs (s/m)^0.5, a factor 2) would be one constant for all stories
+            "table_over_ours": {
+                "LC_dof_space": ratio(&LC_ROW, &designs[0].1),
+                "SMC_dof_space": ratio(&SMC_ROW, &designs[1].1),
+                "LC_story_space": ratio(&LC_ROW, &designs[2].1),
+                "SMC_story_space": ratio(&SMC_ROW, &designs[3].1),
+            },
         }),
     })
 }
