@@ -122,12 +122,24 @@ fn rk4(h: f64, every: usize) -> Vec<f64> {
 /// The SDOF split into a spring part (predictor, Eq. 2.5) and a damper part (iterated):
 /// accelerations per step and the iterations of every step.
 fn coordinator(iteration: AccelIteration, dt: f64) -> (Vec<f64>, Vec<usize>) {
+    sdof(iteration, dt, (K, C, 0.5), 0.0, T_END)
+}
+
+/// `m = 1`, spring `k`, damper `c |v|^alpha_d` as an iterated part, inherent damping
+/// `c_m` in the coordinator's `C`, under [`force`] for `t_end`.
+fn sdof(
+    iteration: AccelIteration,
+    dt: f64,
+    (k, c, alpha_d): (f64, f64, f64),
+    c_m: f64,
+    t_end: f64,
+) -> (Vec<f64>, Vec<usize>) {
     let part = |name: &str, k: f64, c: f64| Interface {
         substructure: Box::new(
             DeviceSubstructure::new(
                 name,
                 1,
-                vec![(Box::new(Device::new(k, c, 0.5)), vec![None, Some(0)])],
+                vec![(Box::new(Device::new(k, c, alpha_d)), vec![None, Some(0)])],
             )
             .unwrap(),
         ),
@@ -137,12 +149,12 @@ fn coordinator(iteration: AccelIteration, dt: f64) -> (Vec<f64>, Vec<usize>) {
         -0.05,
         1,
         vec![M],
-        vec![0.0],
-        vec![part("spring", K, 0.0), part("damper", 0.0, C)],
+        vec![c_m],
+        vec![part("spring", k, 0.0), part("damper", 0.0, c)],
     )
     .unwrap();
     co.set_iteration(iteration, &[1]).unwrap();
-    let steps = (T_END / dt).round() as usize;
+    let steps = (t_end / dt).round() as usize;
     let (mut a, mut its) = (Vec::new(), Vec::new());
     for s in 1..=steps {
         co.step(dt, &[force(s as f64 * dt)]).unwrap();
@@ -150,6 +162,32 @@ fn coordinator(iteration: AccelIteration, dt: f64) -> (Vec<f64>, Vec<usize>) {
         its.push(co.last_iterations());
     }
     (a, its)
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(16))]
+
+    /// A linear damper (`alpha_d = 1`) iterated by Newton or Broyden is the same scheme as
+    /// the damping put into the coordinator's `C` (Eq. 2.6: `gamma dt (1+alpha) C` in `M^`),
+    /// an independent path; for `alpha_d < 1`, Newton and Broyden solve the same Eq. 2.19.
+    #[test]
+    fn iterated_damper_matches_implicit_damping_and_methods_agree(
+        k in 10.0f64..100.0,
+        c in 0.1f64..10.0,
+        alpha_d in 0.35f64..1.0,
+        dt in 1e-3f64..1e-2,
+    ) {
+        let implicit = sdof(AccelIteration::Explicit, dt, (k, 0.0, 1.0), c, 1.0).0;
+        let peak = implicit.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for it in [AccelIteration::newton(), AccelIteration::broyden()] {
+            let linear = sdof(it, dt, (k, c, 1.0), 0.0, 1.0).0;
+            proptest::prop_assert!(max_diff(&linear, &implicit) <= 1e-8 * peak);
+        }
+        let newton = sdof(AccelIteration::newton(), dt, (k, c, alpha_d), 0.0, 1.0).0;
+        let broyden = sdof(AccelIteration::broyden(), dt, (k, c, alpha_d), 0.0, 1.0).0;
+        let peak = newton.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        proptest::prop_assert!(max_diff(&newton, &broyden) <= 1e-7 * peak);
+    }
 }
 
 fn max_diff(a: &[f64], b: &[f64]) -> f64 {

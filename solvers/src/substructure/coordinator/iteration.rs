@@ -15,6 +15,11 @@ use crate::substructure::SubstructureError;
 use seisfe_kernel::LinearSolver;
 
 /// How the coordinator solves each step's acceleration.
+///
+/// Tested for damper exponents `alpha_d` in [0.35, 1] (Table 2.1's 0.5, Section 3.2.3's
+/// 0.35). For smaller exponents the round-off floor `c (eps |v|)^alpha_d` of the residual
+/// near `v = 0` can exceed the tolerances and a step ends in
+/// [`SubstructureError::NotConverged`] (e.g. `alpha_d = 0.2`, `c / m = 9.4`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum AccelIteration {
     /// UI-SIMCOR's explicit alpha-OS: every part at the predictor, one linear solve.
