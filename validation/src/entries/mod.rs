@@ -1,6 +1,7 @@
 //! The entries, one file per figure or table.
 
 mod eq4_10;
+mod fig2_10;
 mod fig2_2;
 mod fig2_4;
 mod fig2_9;
@@ -41,6 +42,10 @@ pub fn all() -> Vec<Entry> {
         table2_3::entry(),
         fig2_9::entry(),
         table2_4::entry(),
+        fig2_10::entry_10(),
+        fig2_10::entry_11(),
+        fig2_10::entry_12(),
+        fig2_10::entry_13(),
         table3_1::entry(),
         table3_2::entry(),
         fig3_10::entry(),
