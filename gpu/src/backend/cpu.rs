@@ -84,7 +84,8 @@ impl Cpu {
                     })
                     .collect();
                 // compiled for the best instruction set of the machine (AVX2 + FMA where
-                // present; Rust never fuses a * b + c, so the numbers do not change)
+                // present; only the explicit, exactly rounded mul_add are fused, so the
+                // numbers do not change)
                 arch.dispatch(Steps {
                     chunk: &mut c,
                     gl: &gl,
