@@ -8,6 +8,28 @@ use seisfe_kernel::{LinearSolver, SparsityPattern};
 mod iteration;
 pub use iteration::AccelIteration;
 
+/// Sends the trial state `d, v` at time `t` to `s` and returns its restoring force, every
+/// component checked finite ([`SubstructureError::NonFinite`] names the first that is not).
+fn trial_force<'a>(
+    s: &'a mut dyn Substructure,
+    d: &[f64],
+    v: &[f64],
+    dt: f64,
+    t: f64,
+) -> Result<&'a [f64], SubstructureError> {
+    s.set_trial(d, v, dt, t)?;
+    let r = s.restoring_force();
+    if let Some((k, &value)) = r.iter().enumerate().find(|(_, rk)| !rk.is_finite()) {
+        return Err(SubstructureError::NonFinite {
+            name: s.name().to_string(),
+            dof: k,
+            value,
+            time: t,
+        });
+    }
+    Ok(r)
+}
+
 /// A substructure and the effective DOF of each of its interface DOFs.
 pub struct Interface {
     /// The substructure.
@@ -324,16 +346,7 @@ impl AlphaOsCoordinator {
             w.sv.clear();
             w.sd.extend(p.dofs.iter().map(|&g| w.d[g]));
             w.sv.extend(p.dofs.iter().map(|&g| w.v[g]));
-            s.set_trial(&w.sd, &w.sv, dt, t)?;
-            for (k, (&g, &rk)) in p.dofs.iter().zip(s.restoring_force()).enumerate() {
-                if !rk.is_finite() {
-                    return Err(SubstructureError::NonFinite {
-                        name: s.name().to_string(),
-                        dof: k,
-                        value: rk,
-                        time: t,
-                    });
-                }
+            for (&g, &rk) in p.dofs.iter().zip(trial_force(s, &w.sd, &w.sv, dt, t)?) {
                 w.r[g] -= rk;
             }
         }

@@ -10,7 +10,7 @@
 //! e_n` holding the other parts at the predictor (Eq. 2.5, 2.11). The explicit alpha-OS is
 //! one step of either iteration from `a = 0` with `B = M^`.
 
-use super::AlphaOsCoordinator;
+use super::{trial_force, AlphaOsCoordinator};
 use crate::substructure::SubstructureError;
 use seisfe_kernel::LinearSolver;
 
@@ -132,16 +132,8 @@ impl AlphaOsCoordinator {
             w.sv.clear();
             w.sd.extend(p.dofs.iter().map(|&g| w.d[g] + cd * a[g]));
             w.sv.extend(p.dofs.iter().map(|&g| w.v[g] + gamma * dt * a[g]));
-            s.set_trial(&w.sd, &w.sv, dt, t)?;
-            for (k, (&g, &rk)) in p.dofs.iter().zip(s.restoring_force()).enumerate() {
-                if !rk.is_finite() {
-                    return Err(SubstructureError::NonFinite {
-                        name: s.name().to_string(),
-                        dof: k,
-                        value: rk,
-                        time: t,
-                    });
-                }
+            let r = trial_force(s, &w.sd, &w.sv, dt, t)?;
+            for (k, (&g, &rk)) in p.dofs.iter().zip(r).enumerate() {
                 let lin: f64 = (0..m).map(|l| ks[k + m * l] * a[p.dofs[l]]).sum();
                 out[g] += (1.0 + alpha) * (rk - cd * lin);
             }
