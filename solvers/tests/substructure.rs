@@ -3,6 +3,9 @@
 //! `AlphaOs` on the whole model (the same equations: agreement to round-off); the linear
 //! SDOF against the exact response; a substructure returning NaN is a typed error.
 
+mod common;
+
+use common::add_pair;
 use faer::MatMut;
 use seisfe_kernel::{
     Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError, ElementTrial, FallbackPolicy,
@@ -39,13 +42,6 @@ impl Spring {
             kt: k,
         }
     }
-    fn put(k: MatMut<'_, f64>, s: f64) {
-        let mut k = k;
-        k[(0, 0)] += s;
-        k[(1, 1)] += s;
-        k[(0, 1)] -= s;
-        k[(1, 0)] -= s;
-    }
 }
 
 impl Element for Spring {
@@ -70,16 +66,16 @@ impl Element for Spring {
         &self.f
     }
     fn tangent(&self, k: MatMut<'_, f64>) {
-        Self::put(k, self.kt);
+        add_pair(k, self.kt);
     }
     fn initial_stiffness(&self, k: MatMut<'_, f64>) {
-        Self::put(k, self.k);
+        add_pair(k, self.k);
     }
     fn has_damping(&self) -> bool {
         self.c != 0.0
     }
     fn damping(&self, c: MatMut<'_, f64>) {
-        Self::put(c, self.c);
+        add_pair(c, self.c);
     }
     fn commit(&mut self) -> Result<(), ElementError> {
         Ok(())

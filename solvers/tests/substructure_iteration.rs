@@ -4,6 +4,9 @@
 //! halving), against each other, and the explicit scheme's larger error (the damper force at
 //! the predictor velocity) that the iterations remove.
 
+mod common;
+
+use common::add_pair;
 use faer::MatMut;
 use seisfe_kernel::{Element, ElementError, ElementTrial, NodeIdx};
 use seisfe_solvers::substructure::{
@@ -33,13 +36,6 @@ impl Device {
             ct: 0.0,
         }
     }
-    fn put(k: MatMut<'_, f64>, s: f64) {
-        let mut k = k;
-        k[(0, 0)] += s;
-        k[(1, 1)] += s;
-        k[(0, 1)] -= s;
-        k[(1, 0)] -= s;
-    }
 }
 
 impl Element for Device {
@@ -64,16 +60,16 @@ impl Element for Device {
         &self.f
     }
     fn tangent(&self, k: MatMut<'_, f64>) {
-        Self::put(k, self.k);
+        add_pair(k, self.k);
     }
     fn initial_stiffness(&self, k: MatMut<'_, f64>) {
-        Self::put(k, self.k);
+        add_pair(k, self.k);
     }
     fn has_damping(&self) -> bool {
         self.c != 0.0
     }
     fn damping(&self, c: MatMut<'_, f64>) {
-        Self::put(c, self.ct);
+        add_pair(c, self.ct);
     }
     fn commit(&mut self) -> Result<(), ElementError> {
         Ok(())

@@ -57,6 +57,15 @@ impl Element for Spring {
     fn revert_to_start(&mut self) {}
 }
 
+/// Adds `s [[1, -1], [-1, 1]]` to the 2x2 matrix `k` of a two-node 1-DOF element (a
+/// stiffness or damping of `s` between the nodes).
+pub fn add_pair(mut k: MatMut<'_, f64>, s: f64) {
+    k[(0, 0)] += s;
+    k[(1, 1)] += s;
+    k[(0, 1)] -= s;
+    k[(1, 0)] -= s;
+}
+
 /// Fixed node 0, free node 1 of mass m, spring k.
 pub fn sdof(m: f64, k: f64) -> Domain {
     chain(&[m], &[k])
