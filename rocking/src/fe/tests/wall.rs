@@ -95,18 +95,8 @@ fn uniform_impact_column_rocks_as_the_block() {
 /// one only on the others, and the two moments never act at once here.
 #[test]
 fn two_pivot_elements_equal_one_element_with_both_factors() {
-    let params = ImpactRockingParams {
-        m_b: 0.0,
-        m_r: 10.0,
-        b: 1.7,
-        h: 6.8,
-        r_er: 0.75,
-        r_el: 0.75,
-        cp: 1300.0,
-        thetadot_min: 0.01,
-        g: G,
-    };
-    let one = ImpactRockingColumn::new(params);
+    // the Fig. 4.36 column
+    let one = super::impact::fig436();
     let two = ImpactRockingColumn {
         two_pivots: true,
         ..one
