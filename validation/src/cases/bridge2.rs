@@ -782,6 +782,16 @@ pub fn smc() -> Active {
     }
 }
 
+/// The Newhall study of table3.1 and table3.2: record 0 with the [`BEARING`] stiffness,
+/// its first 12 s at one substep when `quick`, else the whole record at two substeps.
+/// Returns the input, the study and the substeps.
+pub fn newhall_study(quick: bool) -> Result<(Input, Study, usize), ValidationError> {
+    let (duration, substeps) = if quick { (Some(12.0), 1) } else { (None, 2) };
+    let inp = input(0, duration)?;
+    let s = study(&inp, BEARING.0, substeps)?;
+    Ok((inp, s, substeps))
+}
+
 /// Runs the six cases with bearing stiffness `k` (kN/m per bearing) under `inp`.
 pub fn study(inp: &Input, k: f64, substeps: usize) -> Result<Study, ValidationError> {
     let unc = run(&Case::uncontrolled(k), inp, substeps)?;

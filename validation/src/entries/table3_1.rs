@@ -4,7 +4,7 @@
 //! LQR), LQR and SMC; peak bearing displacements per location, deck acceleration at the
 //! bridge center and `J*` (Eq. 3.12), beside the dissertation's columns.
 
-use crate::cases::bridge2::{input, model_json, study, BEARING, CASES, DIRECTIONS, LOCATIONS};
+use crate::cases::bridge2::{model_json, newhall_study, CASES, DIRECTIONS, LOCATIONS};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use serde_json::json;
@@ -41,13 +41,7 @@ pub(super) fn entry() -> Entry {
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
-    let (duration, substeps) = if opts.quick {
-        (Some(12.0), 1)
-    } else {
-        (None, 2)
-    };
-    let inp = input(0, duration)?;
-    let s = study(&inp, BEARING.0, substeps)?;
+    let (inp, s, substeps) = newhall_study(opts.quick)?;
     let mut checks = Vec::new();
     let mut rows = serde_json::Map::new();
     for (c, name) in CASES.iter().enumerate() {

@@ -4,9 +4,7 @@
 //! beside the dissertation's values (whose model has two pier bearings, south and north, and
 //! a skew deck; ours are lumped per location), and the J* of the designs (Eq. 3.12).
 
-use crate::cases::bridge2::{
-    input, model_json, study, Bearings, BEARING, COUNT, DIRECTIONS, LOCATIONS,
-};
+use crate::cases::bridge2::{model_json, newhall_study, Bearings, COUNT, DIRECTIONS, LOCATIONS};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use serde_json::json;
@@ -34,13 +32,7 @@ pub(super) fn entry() -> Entry {
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
-    let (duration, substeps) = if opts.quick {
-        (Some(12.0), 1)
-    } else {
-        (None, 2)
-    };
-    let inp = input(0, duration)?;
-    let s = study(&inp, BEARING.0, substeps)?;
+    let (inp, s, _) = newhall_study(opts.quick)?;
     let mut rows = Vec::new();
     let mut totals = [[0.0; 2]; 2]; // [design][c, k]
     let mut plot = Plot::new(
