@@ -14,35 +14,26 @@
 
 use super::fig5_6::{inputs, onset_check, peak_checks, row};
 use super::fig5_wall::{
-    block, fe_line, housner, housner_line, record, vs_housner, Model, Run, Wall, E_F,
+    block, fe_line, housner, housner_line, pair_entry, record, vs_housner, Model, Run, Wall, E_F,
 };
 use crate::registry::{Entry, RunOptions, ValidationError};
-use crate::report::{Check, Outcome, Plot, Status};
+use crate::report::{Check, Outcome, Plot};
 use serde_json::json;
-
-/// An entry's run function.
-pub(super) type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
 
 /// The entry of `fig5.11` (rigid) or `fig5.12` (flexible).
 pub(super) fn entry(id: &'static str) -> Entry {
-    let (title, run): (&'static str, RunFn) = if id == "fig5.11" {
+    pair_entry(
+        id,
         (
+            "fig5.11",
             "SM, DRB, augmented DRB of the rigid 9-story rocking wall, El Centro #12 x 5, vs analytical block",
             run11,
-        )
-    } else {
+        ),
         (
             "SM, DRB, augmented DRB of the flexible (fiber) 9-story rocking wall, El Centro #12 x 5",
             run12,
-        )
-    };
-    Entry {
-        id,
-        title,
-        status: Status::Substitute,
-        quick_in_tests: id == "fig5.11",
-        run,
-    }
+        ),
+    )
 }
 
 fn runs(wall: Wall) -> Vec<Run> {

@@ -21,13 +21,13 @@
 //! its sign being fixed at activation, then pushes the wall back until `|θ| > 1.1 θ_i`
 //! (Eq. 4.35): the wall keeps rocking on one pivot only, with a small amplitude.
 
-use super::fig5_11::RunFn;
 use super::fig5_6::{inputs, onset_check, peak_check, row};
 use super::fig5_wall::{
-    block, fe_line, half_sizes, housner, housner_line, record, vs_housner, Model, Run, Wall,
+    block, fe_line, half_sizes, housner, housner_line, pair_entry, record, vs_housner, Model, Run,
+    Wall,
 };
 use crate::registry::{Entry, RunOptions, ValidationError};
-use crate::report::{Check, Outcome, Plot, Status};
+use crate::report::{Check, Outcome, Plot};
 use seisfe::rocking::fe::FeHistory;
 use serde_json::json;
 
@@ -44,24 +44,18 @@ const GAMMA: f64 = 1.0;
 
 /// The entry of `fig5.14` (rigid) or `fig5.15` (flexible).
 pub(super) fn entry(id: &'static str) -> Entry {
-    let (title, run): (&'static str, RunFn) = if id == "fig5.14" {
+    pair_entry(
+        id,
         (
+            "fig5.14",
             "Rigid 9-story rocking wall on ZeroLengthImpactRocking (r 0.9, Cp 850), El Centro #12 x 5, vs analytical block",
             run14,
-        )
-    } else {
+        ),
         (
             "Flexible (fiber) 9-story rocking wall on ZeroLengthImpactRocking (r 0.9, Cp 850), El Centro #12 x 5, vs rigid",
             run15,
-        )
-    };
-    Entry {
-        id,
-        title,
-        status: Status::Substitute,
-        quick_in_tests: id == "fig5.14",
-        run,
-    }
+        ),
+    )
 }
 
 fn run14(o: &RunOptions) -> Result<Outcome, ValidationError> {

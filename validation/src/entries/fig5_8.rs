@@ -25,7 +25,7 @@ use serde_json::json;
 
 /// The entry of `fig5.8`, `fig5.9` or `fig5.10`.
 pub(super) fn entry(id: &'static str) -> Entry {
-    let (title, run): (&'static str, super::fig5_11::RunFn) = match id {
+    let (title, run): (&'static str, super::fig5_wall::RunFn) = match id {
         "fig5.8" => (
             "DRB of the rigid 9-story rocking wall, Newmark dt 5 ms, E_f 30e5/30e7/30e9, vs analytical block",
             run8,

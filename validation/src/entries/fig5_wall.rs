@@ -14,8 +14,8 @@
 
 use super::eq4_10::err;
 use super::fig5_4::{section, HS, LW, STORIES, TW, W_FLOOR};
-use crate::registry::ValidationError;
-use crate::report::Plot;
+use crate::registry::{Entry, RunOptions, ValidationError};
+use crate::report::{Outcome, Plot, Status};
 use seisfe::elements::{BeamIntegration, ElasticSection2d, GeomTransf, ImpactRockingParams};
 use seisfe::kernel::{PathSeries, Section};
 use seisfe::motions::{data::data_path, read_record, GroundMotion, G};
@@ -325,4 +325,28 @@ pub(super) fn fe_line(plot: Plot, label: &str, h: &FeHistory, alpha: f64) -> Plo
             .map(|(&t, &x)| (t, x / alpha))
             .collect();
     plot.line(label, pts)
+}
+
+/// An entry's run function.
+pub(super) type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
+
+/// The entry `id` of a rigid / flexible pair of wall figures: `rigid` (its id, title and
+/// run; in the quick tests) when `id` is the rigid one's, else `flexible` (title, run).
+pub(super) fn pair_entry(
+    id: &'static str,
+    rigid: (&'static str, &'static str, RunFn),
+    flexible: (&'static str, RunFn),
+) -> Entry {
+    let (title, run) = if id == rigid.0 {
+        (rigid.1, rigid.2)
+    } else {
+        flexible
+    };
+    Entry {
+        id,
+        title,
+        status: Status::Substitute,
+        quick_in_tests: id == rigid.0,
+        run,
+    }
 }
