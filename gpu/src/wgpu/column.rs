@@ -1,7 +1,8 @@
 //! The column-foundation ensemble on the device: upload, dispatch, read back.
 
 use super::dispatch::Steps;
-use super::gpu_io::{bind_group, pipeline, read_back, real_bytes, real_size, real_values, storage};
+use super::gpu_io::{bind_group, read_back, real_bytes, real_size, real_values, storage};
+use super::kernel::{lazy_kernel, motion_table, uniform, Params};
 use super::shader::column_source;
 use super::Wgpu;
 use crate::backend::EnsembleBackend;
@@ -14,28 +15,15 @@ use seisfe_rocking::flexible::ImpactMechanism;
 const SYS: usize = 12;
 const STRIDE: usize = 10;
 
-/// Mirrors the shader's `Params` (8 u32, 32 bytes).
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct Params {
-    n: u32,
-    k0: u32,
-    k1: u32,
-    substeps: u32,
-    max_events: u32,
-    iterations: u32,
-    row: u32,
-    pad: u32,
-}
-
 impl Wgpu {
     /// The column kernel, compiled on first use.
     fn column_kernel(&self) -> Result<&wgpu::ComputePipeline, EnsembleError> {
-        if let Some(k) = self.column_kernel.get() {
-            return Ok(k);
-        }
-        let k = pipeline(&self.device, &column_source(self.precision), "column")?;
-        Ok(self.column_kernel.get_or_init(|| k))
+        lazy_kernel(
+            &self.column_kernel,
+            &self.device,
+            || column_source(self.precision),
+            "column",
+        )
     }
 }
 
@@ -79,20 +67,8 @@ impl ColumnBackend for Wgpu {
             ]);
         }
         let sys_u32: Vec<u32> = e.specs().iter().map(|s| s.motion as u32).collect();
-        let mut motion_index = Vec::with_capacity(2 * e.motions().len());
-        let mut accel = Vec::new();
-        for m in 0..e.motions().len() {
-            let samples = e.motions().samples(m).unwrap_or(&[]);
-            motion_index.push(accel.len() as u32);
-            motion_index.push(samples.len() as u32);
-            accel.extend_from_slice(samples);
-        }
-        let params = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("column params"),
-            size: std::mem::size_of::<Params>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let (motion_index, accel) = motion_table(e.motions());
+        let params = uniform(d, "column params", std::mem::size_of::<Params>());
         let globals = [e.motions().dt(), e.step(), e.options().rest_velocity];
         let buffers = [
             storage(d, "globals", &real_bytes(&globals, p), false)?,

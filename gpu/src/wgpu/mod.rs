@@ -4,6 +4,7 @@
 mod column;
 mod dispatch;
 mod gpu_io;
+mod kernel;
 mod podium;
 mod run;
 mod selftest;

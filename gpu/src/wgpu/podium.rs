@@ -1,7 +1,8 @@
 //! The podium ensemble on the device: upload, dispatch, read back.
 
 use super::dispatch::Steps;
-use super::gpu_io::{bind_group, pipeline, read_back, real_bytes, real_size, real_values, storage};
+use super::gpu_io::{bind_group, read_back, real_bytes, real_size, real_values, storage};
+use super::kernel::{lazy_kernel, motion_table, uniform, Params};
 use super::shader::podium_source;
 use super::Wgpu;
 use crate::error::EnsembleError;
@@ -13,28 +14,15 @@ const STRIDE: usize = 16;
 const STATE: usize = 8;
 const NO_MOTION: u32 = u32::MAX;
 
-/// Mirrors the shader's `Params` (8 u32, 32 bytes).
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct Params {
-    n: u32,
-    k0: u32,
-    k1: u32,
-    substeps: u32,
-    max_events: u32,
-    iterations: u32,
-    row: u32,
-    pad: u32,
-}
-
 impl Wgpu {
     /// The podium kernel, compiled on first use.
     fn podium_kernel(&self) -> Result<&wgpu::ComputePipeline, EnsembleError> {
-        if let Some(k) = self.podium_kernel.get() {
-            return Ok(k);
-        }
-        let k = pipeline(&self.device, &podium_source(self.precision), "podium")?;
-        Ok(self.podium_kernel.get_or_init(|| k))
+        lazy_kernel(
+            &self.podium_kernel,
+            &self.device,
+            || podium_source(self.precision),
+            "podium",
+        )
     }
 }
 
@@ -71,21 +59,9 @@ impl PodiumBackend for Wgpu {
             sys_u32.push(s.y.map_or(NO_MOTION, |m| m as u32));
         }
         let motions = e.motions();
-        let mut motion_index = Vec::with_capacity(2 * motions.len());
-        let mut accel = Vec::new();
-        for m in 0..motions.len() {
-            let samples = motions.samples(m).unwrap_or(&[]);
-            motion_index.push(accel.len() as u32);
-            motion_index.push(samples.len() as u32);
-            accel.extend_from_slice(samples);
-        }
+        let (motion_index, accel) = motion_table(motions);
         let o = e.options();
-        let params = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("podium params"),
-            size: std::mem::size_of::<Params>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let params = uniform(d, "podium params", std::mem::size_of::<Params>());
         let dt = motions.dt();
         let globals = [dt, dt / f64::from(o.substeps), o.rest_velocity];
         let buffers = [

@@ -3,6 +3,7 @@
 
 use super::dispatch::Steps;
 use super::gpu_io::{bind_group, read_back, real_bytes, real_size, real_values, storage};
+use super::kernel::{motion_table, uniform};
 use super::Wgpu;
 use crate::backend::{EnsembleBackend, Precision};
 use crate::ensemble::Ensemble;
@@ -51,22 +52,10 @@ impl Wgpu {
             let s = SysState::initial(e.theta0[i], e.omega0[i]);
             state.extend_from_slice(&[s.y.th, s.y.om, s.side, s.peak, s.peak_time, 0.0, 0.0, 0.0]);
         }
-        let mut motion_index = Vec::with_capacity(2 * e.motions.len());
-        let mut accel = Vec::new();
-        for m in 0..e.motions.len() {
-            let samples = e.motions.samples(m).unwrap_or(&[]);
-            motion_index.push(accel.len() as u32);
-            motion_index.push(samples.len() as u32);
-            accel.extend_from_slice(samples);
-        }
+        let (motion_index, accel) = motion_table(&e.motions);
         let slots = e.options.history.as_ref().map_or(0, |h| h.systems.len());
         let hist = vec![0u8; (2 * slots * e.history_len()) * real_size(p) as usize];
-        let params = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("params"),
-            size: std::mem::size_of::<Params>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let params = uniform(d, "params", std::mem::size_of::<Params>());
         let buffers = vec![
             storage(d, "globals", &real_bytes(&globals, p), false)?,
             storage(d, "systems", &real_bytes(&sys_real, p), false)?,
