@@ -59,6 +59,38 @@ impl Cpu {
         }
     }
 
+    /// Runs `run(i, stop)` for systems `i = 0..n` in parallel on this backend's threads,
+    /// results in system order, reporting each finished system to the [`Control`] (a
+    /// system stopped by a cancellation does not count as finished). `stop()` says whether
+    /// the run was cancelled; if it was, the result is [`EnsembleError::Cancelled`].
+    pub(crate) fn par_systems<R: Send>(
+        &self,
+        n: usize,
+        run: impl Fn(usize, &dyn Fn() -> bool) -> R + Sync,
+    ) -> Result<Vec<R>, EnsembleError> {
+        let control = self.control.as_ref();
+        if let Some(c) = control {
+            c.start(n);
+        }
+        let stop = || control.is_some_and(Control::is_cancelled);
+        let results = self.in_pool(|| {
+            (0..n)
+                .into_par_iter()
+                .map(|i| {
+                    let r = run(i, &stop);
+                    if let Some(c) = control.filter(|c| !c.is_cancelled()) {
+                        c.finished(1);
+                    }
+                    r
+                })
+                .collect::<Vec<_>>()
+        })?;
+        if stop() {
+            return Err(EnsembleError::Cancelled);
+        }
+        Ok(results)
+    }
+
     fn integrate(e: &Ensemble, control: Option<&Control>) -> Result<EnsembleResult, EnsembleError> {
         if let Some(c) = control {
             c.start(e.len());

@@ -8,11 +8,9 @@
 mod scheme;
 
 use crate::backend::Cpu;
-use crate::control::Control;
 use crate::error::EnsembleError;
 use crate::motions::MotionSet;
 use crate::options::{EnsembleOptions, Overturn};
-use rayon::prelude::*;
 use scheme::{Consts, Ground, PodiumState};
 use seisfe_rocking::podium::{podium_velocity_ratio, slab_displacement, Podium};
 
@@ -234,28 +232,6 @@ impl PodiumEnsemble {
 
 impl PodiumBackend for Cpu {
     fn run_podiums(&self, e: &PodiumEnsemble) -> Result<Vec<PodiumResult>, EnsembleError> {
-        let cpu = self;
-        let control = cpu.control.as_ref();
-        if let Some(c) = control {
-            c.start(e.len());
-        }
-        let stop = || control.is_some_and(Control::is_cancelled);
-        let results = cpu.in_pool(|| {
-            e.specs
-                .par_iter()
-                .map(|s| {
-                    let r = e.run_one(s, stop);
-                    // a podium stopped by a cancellation does not count as finished
-                    if let Some(c) = control.filter(|c| !c.is_cancelled()) {
-                        c.finished(1);
-                    }
-                    r
-                })
-                .collect::<Vec<_>>()
-        })?;
-        if stop() {
-            return Err(EnsembleError::Cancelled);
-        }
-        Ok(results)
+        self.par_systems(e.len(), |i, stop| e.run_one(&e.specs[i], stop))
     }
 }
