@@ -152,26 +152,16 @@ fn both_backends_match_the_event_driven_solver_under_kobe_takatori() {
 
 #[test]
 fn f32_device_tracks_f64_to_single_precision() {
-    let Some(adapter) = seisfe_gpu::Wgpu::adapters().into_iter().next() else {
-        eprintln!("SKIPPED: no GPU adapter");
+    let Some(gpu) = common::f32_device() else {
         return;
     };
-    let gpu =
-        seisfe_gpu::Wgpu::from_adapter(&adapter, seisfe_gpu::wgpu::PrecisionRequest::F32).unwrap();
-    assert_eq!(gpu.precision(), Precision::F32);
     let e = pulse_ensemble(500, 3);
     let c = Cpu::new().run(&e).unwrap();
     let g = gpu.run(&e).unwrap();
-    let survivors: Vec<usize> = (0..e.len())
-        .filter(|&i| !c.overturned[i] && !g.overturned[i] && c.peak_over_alpha(i) < 0.9)
-        .collect();
-    let worst = survivors
-        .iter()
-        .map(|&i| (c.peak[i] - g.peak[i]).abs() / c.peak[i])
-        .fold(0.0, f64::max);
-    let flags = (0..e.len())
-        .filter(|&i| c.overturned[i] != g.overturned[i])
-        .count();
+    let (survivors, worst, flags) =
+        common::single_precision_gap((&c.peak, &g.peak), (&c.overturned, &g.overturned), |i| {
+            c.peak_over_alpha(i) < 0.9
+        });
     eprintln!(
         "f32 vs f64: peak rel. diff {worst:e} over {} clear survivors, {flags} flags differ",
         survivors.len()

@@ -292,27 +292,18 @@ fn progress_and_cancellation_on_both_backends() {
 
 #[test]
 fn f32_device_tracks_f64_to_single_precision() {
-    let Some(adapter) = seisfe_gpu::Wgpu::adapters().into_iter().next() else {
-        eprintln!("SKIPPED: no GPU adapter");
+    let Some(gpu) = common::f32_device() else {
         return;
     };
-    let gpu =
-        seisfe_gpu::Wgpu::from_adapter(&adapter, seisfe_gpu::wgpu::PrecisionRequest::F32).unwrap();
-    assert_eq!(gpu.precision(), Precision::F32);
     let e = column_ensemble(200, 13);
     let c = e.run(&Cpu::new()).unwrap();
     let g = e.run(&gpu).unwrap();
     assert_eq!(g.precision, Precision::F32);
-    let survivors: Vec<usize> = (0..e.len())
-        .filter(|&i| !c.overturned[i] && !g.overturned[i] && c.peak_over_alpha(i) < 0.9)
-        .collect();
-    let worst = survivors
-        .iter()
-        .map(|&i| (c.peak_theta[i] - g.peak_theta[i]).abs() / c.peak_theta[i])
-        .fold(0.0, f64::max);
-    let flags = (0..e.len())
-        .filter(|&i| c.overturned[i] != g.overturned[i])
-        .count();
+    let (survivors, worst, flags) = common::single_precision_gap(
+        (&c.peak_theta, &g.peak_theta),
+        (&c.overturned, &g.overturned),
+        |i| c.peak_over_alpha(i) < 0.9,
+    );
     eprintln!(
         "columns, f32 vs f64: peak theta rel. diff {worst:e} over {} clear survivors, {flags} \
          overturn flags differ",

@@ -4,7 +4,7 @@
 pub mod cases;
 pub mod columns;
 
-use seisfe_gpu::Wgpu;
+use seisfe_gpu::{EnsembleBackend, Precision, Wgpu};
 use std::sync::OnceLock;
 
 /// The software-or-hardware f64 device, opened once per test binary; `None` (with a note
@@ -22,6 +22,37 @@ pub fn device() -> Option<&'static Wgpu> {
             }
         })
         .as_ref()
+}
+
+/// The first adapter opened in f32 (checked to be f32); `None` (with a note printed) when
+/// the machine has no adapter.
+pub fn f32_device() -> Option<Wgpu> {
+    let Some(adapter) = Wgpu::adapters().into_iter().next() else {
+        eprintln!("SKIPPED: no GPU adapter");
+        return None;
+    };
+    let gpu = Wgpu::from_adapter(&adapter, seisfe_gpu::wgpu::PrecisionRequest::F32).unwrap();
+    assert_eq!(gpu.precision(), Precision::F32);
+    Some(gpu)
+}
+
+/// How an f32 run `g` departs from the f64 run `c`: the systems `clear(i)` that neither
+/// overturned, the worst relative peak difference over them, and the number of systems
+/// whose overturn flags differ.
+pub fn single_precision_gap(
+    peak: (&[f64], &[f64]),
+    overturned: (&[bool], &[bool]),
+    clear: impl Fn(usize) -> bool,
+) -> (Vec<usize>, f64, usize) {
+    let (c, g) = overturned;
+    let n = c.len();
+    let survivors: Vec<usize> = (0..n).filter(|&i| !c[i] && !g[i] && clear(i)).collect();
+    let worst = survivors
+        .iter()
+        .map(|&i| (peak.0[i] - peak.1[i]).abs() / peak.0[i])
+        .fold(0.0, f64::max);
+    let flags = (0..n).filter(|&i| c[i] != g[i]).count();
+    (survivors, worst, flags)
 }
 
 /// SplitMix64: a small deterministic generator for random parameters.
