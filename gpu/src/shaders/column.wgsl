@@ -3,34 +3,16 @@
 // system. It mirrors src/column/scheme.rs and the rocking crate's flexible::physics and
 // flexible::impact statement by statement (same operations, same order), so that in f64
 // the two backends differ only by the rounding of sin and cos. Prepended by the host:
-// `alias real = f64;` (or f32) and the trig functions rsin, rcos.
+// `alias real = f64;` (or f32), the trig functions rsin, rcos, and steps.wgsl.
 
-struct Params {
-    n: u32,          // number of systems
-    k0: u32,         // first motion step of this dispatch
-    k1: u32,         // one past the last
-    substeps: u32,
-    max_events: u32,
-    iterations: u32, // Illinois iterations per event
-    row: u32,        // invocations per row of the 2D dispatch
-    pad0: u32,
-}
-
-@group(0) @binding(0) var<uniform> P: Params;
-// dt, h, rest_velocity
-@group(0) @binding(1) var<storage, read> globals: array<real>;
-// 12 per system: m, m_b, I_bc, H, b, wn, xi, g, overturn, scale, mechanism, 0
-@group(0) @binding(2) var<storage, read> sys_real: array<real>;
-// 1 per system: motion
-@group(0) @binding(3) var<storage, read> sys_u32: array<u32>;
-// 2 per motion: offset, length
-@group(0) @binding(4) var<storage, read> motion_index: array<u32>;
-@group(0) @binding(5) var<storage, read> accel: array<real>;
-// 10 per system: theta, theta', u, u', side, peak theta, its time, peak u, its time,
-// overturn time
-@group(0) @binding(6) var<storage, read_write> state: array<real>;
-// 2 per system: impacts, overturned
-@group(0) @binding(7) var<storage, read_write> counts: array<u32>;
+// Buffers (bound in steps.wgsl):
+// globals: dt, h, rest_velocity
+// sys_real: 12 per system: m, m_b, I_bc, H, b, wn, xi, g, overturn, scale, mechanism, 0
+// sys_u32: 1 per system: motion
+// motion_index: 2 per motion: offset, length (into accel)
+// state: 10 per system: theta, theta', u, u', side, peak theta, its time, peak u, its
+// time, overturn time
+// counts: 2 per system: impacts, overturned
 
 alias S = vec4<real>; // theta, theta', u, u'
 

@@ -4,18 +4,7 @@
 // order; the podium's constants alpha, sin alpha, cos alpha, p^2, R come from the host,
 // computed by the rocking crate's functions), so that in f64 the two backends differ only
 // by the rounding of sin, cos and atan2. Prepended by the host: `alias real = f64;`, the
-// trig functions rsin, rcos.
-
-struct Params {
-    n: u32,          // number of podiums
-    k0: u32,         // first motion step of this dispatch
-    k1: u32,         // one past the last
-    substeps: u32,
-    max_events: u32,
-    iterations: u32, // Illinois iterations per event
-    row: u32,        // invocations per row of the 2D dispatch
-    pad0: u32,
-}
+// trig functions rsin, rcos, and steps.wgsl.
 
 const NO_MOTION: u32 = 0xffffffffu;
 const MAX_PIECES: u32 = 20000u;
@@ -25,21 +14,14 @@ const REST: u32 = 0u;
 const NEAR: u32 = 1u;
 const ROCK: u32 = 2u;
 
-@group(0) @binding(0) var<uniform> P: Params;
-// dt, h, rest_velocity
-@group(0) @binding(1) var<storage, read> globals: array<real>;
-// 16 per podium: gamma, g, alpha, sin alpha, cos alpha, p^2, R, band, omega floor, ratio,
-// threshold, overturn, scale, 0, 0, 0
-@group(0) @binding(2) var<storage, read> sys_real: array<real>;
-// 2 per podium: x motion, y motion (NO_MOTION: none)
-@group(0) @binding(3) var<storage, read> sys_u32: array<u32>;
-// 2 per motion: offset, length
-@group(0) @binding(4) var<storage, read> motion_index: array<u32>;
-@group(0) @binding(5) var<storage, read> accel: array<real>;
-// 8 per podium: theta, theta', phi, phi', peak, peak time, overturn time, 0
-@group(0) @binding(6) var<storage, read_write> state: array<real>;
-// 3 per podium: mode, impacts, overturned
-@group(0) @binding(7) var<storage, read_write> counts: array<u32>;
+// Buffers (bound in steps.wgsl; P.n is the number of podiums):
+// globals: dt, h, rest_velocity
+// sys_real: 16 per podium: gamma, g, alpha, sin alpha, cos alpha, p^2, R, band, omega
+// floor, ratio, threshold, overturn, scale, 0, 0, 0
+// sys_u32: 2 per podium: x motion, y motion (NO_MOTION: none)
+// motion_index: 2 per motion: offset, length (into accel)
+// state: 8 per podium: theta, theta', phi, phi', peak, peak time, overturn time, 0
+// counts: 3 per podium: mode, impacts, overturned
 
 alias S = vec4<real>; // theta, theta', phi, phi'
 

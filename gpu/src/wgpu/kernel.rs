@@ -6,7 +6,8 @@ use crate::error::EnsembleError;
 use crate::motions::MotionSet;
 use std::sync::OnceLock;
 
-/// Mirrors the `Params` of the column and podium shaders (8 u32, 32 bytes).
+/// Mirrors the `Params` of `shaders/steps.wgsl`, shared by the column and podium kernels
+/// (8 u32, 32 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 pub(super) struct Params {

@@ -1,5 +1,6 @@
 //! WGSL sources, assembled for a precision: `alias real = f64;` (or f32), the trig
-//! functions, then the kernel.
+//! functions, then the kernel (the column and podium kernels after their shared
+//! `steps.wgsl`).
 
 use crate::backend::Precision;
 
@@ -9,6 +10,8 @@ const TRIG_EVAL: &str = include_str!("../shaders/trig_eval.wgsl");
 const ENSEMBLE: &str = include_str!("../shaders/ensemble.wgsl");
 const COLUMN: &str = include_str!("../shaders/column.wgsl");
 const PODIUM: &str = include_str!("../shaders/podium.wgsl");
+/// The `Params` uniform and bindings of the column and podium kernels.
+const STEPS: &str = include_str!("../shaders/steps.wgsl");
 
 /// Which sin and cos a shader uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -49,12 +52,12 @@ pub(crate) fn ensemble_source(precision: Precision) -> String {
 
 /// The column-foundation kernel (entry point `column`).
 pub(crate) fn column_source(precision: Precision) -> String {
-    header(precision, Trig::Ours) + COLUMN
+    header(precision, Trig::Ours) + STEPS + COLUMN
 }
 
 /// The podium kernel (entry point `podium`).
 pub(crate) fn podium_source(precision: Precision) -> String {
-    header(precision, Trig::Ours) + PODIUM
+    header(precision, Trig::Ours) + STEPS + PODIUM
 }
 
 /// The trig evaluation kernel (entry point `trig`).
