@@ -112,6 +112,22 @@ pub(crate) fn step_count(
     Ok(n)
 }
 
+/// An error when system `system` names a `motion` that `motions` does not hold.
+pub(crate) fn check_motion(
+    system: usize,
+    motion: usize,
+    motions: &MotionSet,
+) -> Result<(), EnsembleError> {
+    if motion >= motions.len() {
+        return Err(EnsembleError::MotionIndex {
+            system,
+            motion,
+            count: motions.len(),
+        });
+    }
+    Ok(())
+}
+
 impl Ensemble {
     /// Checks every block and option and lays the ensemble out.
     ///
@@ -162,13 +178,7 @@ impl Ensemble {
             if !b.omega0.is_finite() {
                 return Err(bad(i, "omega0", b.omega0, "must be finite"));
             }
-            if b.motion >= e.motions.len() {
-                return Err(EnsembleError::MotionIndex {
-                    system: i,
-                    motion: b.motion,
-                    count: e.motions.len(),
-                });
-            }
+            check_motion(i, b.motion, &e.motions)?;
             let overturn = match e.options.overturn {
                 Overturn::CriticalAngle => b.alpha,
                 Overturn::Angle(a) => a,

@@ -135,13 +135,7 @@ impl ColumnEnsemble {
         }
         for (i, s) in specs.iter().enumerate() {
             check_spec(i, s, &options)?;
-            if s.motion >= motions.len() {
-                return Err(EnsembleError::MotionIndex {
-                    system: i,
-                    motion: s.motion,
-                    count: motions.len(),
-                });
-            }
+            crate::ensemble::check_motion(i, s.motion, &motions)?;
         }
         let n_steps = crate::ensemble::step_count(&motions, &options)?;
         Ok(Self {

@@ -119,13 +119,7 @@ impl PodiumEnsemble {
                 ));
             }
             for m in std::iter::once(s.x).chain(s.y) {
-                if m >= motions.len() {
-                    return Err(EnsembleError::MotionIndex {
-                        system: i,
-                        motion: m,
-                        count: motions.len(),
-                    });
-                }
+                crate::ensemble::check_motion(i, m, &motions)?;
             }
         }
         let n_steps = crate::ensemble::step_count(&motions, &options)?;
