@@ -188,6 +188,35 @@ fn peak(a: &[Vec<f64>]) -> f64 {
     a.iter().flatten().fold(0.0, |m, x| m.max(x.abs()))
 }
 
+/// Max displacement error / peak of FE runs at the steps `dts` against the exact closed loop
+/// (the same controller in `simulate` at the step `fine`), over `t_end`.
+fn closed_loop_errors<C: Controller + Clone + 'static>(
+    bld: &ShearBuilding,
+    ss: &StateSpace,
+    controller: &C,
+    form: ControlForm,
+    t_end: f64,
+    fine: f64,
+    dts: [f64; 2],
+) -> Vec<f64> {
+    let gsamp: Vec<f64> = (0..=(t_end / fine) as usize)
+        .map(|k| ground(k as f64 * fine))
+        .collect();
+    let mut exact_controller = controller.clone();
+    let exact = simulate(ss, Some(&mut exact_controller), &gsamp, fine).unwrap();
+    dts.iter()
+        .map(|&dt| {
+            let steps = (t_end / dt).round() as usize;
+            let (x, _) = run_fe(bld, ss, Box::new(controller.clone()), form, 0.0, dt, steps);
+            let stride = (dt / fine).round() as usize;
+            let sampled: Vec<Vec<f64>> = (1..=steps)
+                .map(|k| exact.displacement[k * stride].clone())
+                .collect();
+            max_abs_diff(&x, &sampled) / peak(&sampled)
+        })
+        .collect()
+}
+
 #[test]
 fn folded_form_equals_dense_eq_2_34() {
     let bld = ShearBuilding::table_2_2();
@@ -214,33 +243,7 @@ fn folded_form_converges_to_exact_closed_loop_at_second_order() {
     let ss = state_space(&bld);
     let c = lqr(&ss);
     // exact closed loop: the LQR law evaluated continuously = simulate with a tiny step
-    let t_end = 4.0;
-    let fine = 2e-4;
-    let gsamp: Vec<f64> = (0..=(t_end / fine) as usize)
-        .map(|k| ground(k as f64 * fine))
-        .collect();
-    let mut c_exact = c.clone();
-    let exact = simulate(&ss, Some(&mut c_exact), &gsamp, fine).unwrap();
-    let errs: Vec<f64> = [0.02, 0.01]
-        .iter()
-        .map(|&dt| {
-            let steps = (t_end / dt).round() as usize;
-            let (x, _) = run_fe(
-                &bld,
-                &ss,
-                Box::new(c.clone()),
-                ControlForm::Folded,
-                0.0,
-                dt,
-                steps,
-            );
-            let stride = (dt / fine).round() as usize;
-            let sampled: Vec<Vec<f64>> = (1..=steps)
-                .map(|k| exact.displacement[k * stride].clone())
-                .collect();
-            max_abs_diff(&x, &sampled) / peak(&sampled)
-        })
-        .collect();
+    let errs = closed_loop_errors(&bld, &ss, &c, ControlForm::Folded, 4.0, 2e-4, [0.02, 0.01]);
     eprintln!("folded errors {errs:?}");
     assert!(errs[1] < 1e-2, "dt = 0.01: relative error {:e}", errs[1]);
     let order = (errs[0] / errs[1]).log2();
@@ -260,33 +263,15 @@ fn predictor_form_smc_converges_to_the_sampled_closed_loop() {
     let surface = SlidingSurface::new(ss.a(), ss.b(), q.as_ref()).unwrap();
     let smc =
         SmcController::new(&ss, &surface, SmcParameters::uniform(8, 0.9, 1e6, 8500.0)).unwrap();
-    let t_end = 3.0;
-    let fine = 1e-4;
-    let gsamp: Vec<f64> = (0..=(t_end / fine) as usize)
-        .map(|k| ground(k as f64 * fine))
-        .collect();
-    let mut s_exact = smc.clone();
-    let exact = simulate(&ss, Some(&mut s_exact), &gsamp, fine).unwrap();
-    let errs: Vec<f64> = [0.004, 0.002]
-        .iter()
-        .map(|&dt| {
-            let steps = (t_end / dt).round() as usize;
-            let (x, _) = run_fe(
-                &bld,
-                &ss,
-                Box::new(smc.clone()),
-                ControlForm::Predictor,
-                0.0,
-                dt,
-                steps,
-            );
-            let stride = (dt / fine).round() as usize;
-            let sampled: Vec<Vec<f64>> = (1..=steps)
-                .map(|k| exact.displacement[k * stride].clone())
-                .collect();
-            max_abs_diff(&x, &sampled) / peak(&sampled)
-        })
-        .collect();
+    let errs = closed_loop_errors(
+        &bld,
+        &ss,
+        &smc,
+        ControlForm::Predictor,
+        3.0,
+        1e-4,
+        [0.004, 0.002],
+    );
     eprintln!("predictor errors {errs:?}");
     assert!(errs[1] < 5e-3, "dt = 0.002: relative error {:e}", errs[1]);
     let order = (errs[0] / errs[1]).log2();

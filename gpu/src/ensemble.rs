@@ -54,6 +54,32 @@ fn bad(system: usize, name: &'static str, value: f64, reason: &'static str) -> E
     }
 }
 
+/// The checks every ensemble makes before its systems: at least one system and one motion,
+/// valid options, and no histories where the model keeps none (`histories` is then the
+/// reason given).
+pub(crate) fn check_batch(
+    systems: usize,
+    motions: &MotionSet,
+    options: &EnsembleOptions,
+    histories: Result<(), &'static str>,
+) -> Result<(), EnsembleError> {
+    if systems == 0 {
+        return Err(EnsembleError::NoSystems);
+    }
+    if motions.is_empty() {
+        return Err(EnsembleError::NoMotions);
+    }
+    check_options(options)?;
+    match (histories, &options.history) {
+        (Err(reason), Some(_)) => Err(EnsembleError::BadOption {
+            name: "history",
+            value: 1.0,
+            reason,
+        }),
+        _ => Ok(()),
+    }
+}
+
 pub(crate) fn check_options(o: &EnsembleOptions) -> Result<(), EnsembleError> {
     let opt = |name, value: f64, reason| EnsembleError::BadOption {
         name,
@@ -140,13 +166,7 @@ impl Ensemble {
         motions: MotionSet,
         options: EnsembleOptions,
     ) -> Result<Self, EnsembleError> {
-        if blocks.is_empty() {
-            return Err(EnsembleError::NoSystems);
-        }
-        if motions.is_empty() {
-            return Err(EnsembleError::NoMotions);
-        }
-        check_options(&options)?;
+        check_batch(blocks.len(), &motions, &options, Ok(()))?;
         let n = blocks.len();
         let mut e = Ensemble {
             n_steps: 0,

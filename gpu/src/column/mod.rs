@@ -119,20 +119,12 @@ impl ColumnEnsemble {
         motions: MotionSet,
         options: EnsembleOptions,
     ) -> Result<Self, EnsembleError> {
-        if specs.is_empty() {
-            return Err(EnsembleError::NoSystems);
-        }
-        if motions.is_empty() {
-            return Err(EnsembleError::NoMotions);
-        }
-        crate::ensemble::check_options(&options)?;
-        if options.history.is_some() {
-            return Err(EnsembleError::BadOption {
-                name: "history",
-                value: 1.0,
-                reason: "column-foundation ensembles keep no histories",
-            });
-        }
+        crate::ensemble::check_batch(
+            specs.len(),
+            &motions,
+            &options,
+            Err("column-foundation ensembles keep no histories"),
+        )?;
         for (i, s) in specs.iter().enumerate() {
             check_spec(i, s, &options)?;
             crate::ensemble::check_motion(i, s.motion, &motions)?;

@@ -83,20 +83,12 @@ impl PodiumEnsemble {
         motions: MotionSet,
         options: EnsembleOptions,
     ) -> Result<Self, EnsembleError> {
-        if specs.is_empty() {
-            return Err(EnsembleError::NoSystems);
-        }
-        if motions.is_empty() {
-            return Err(EnsembleError::NoMotions);
-        }
-        crate::ensemble::check_options(&options)?;
-        if options.history.is_some() {
-            return Err(EnsembleError::BadOption {
-                name: "history",
-                value: 1.0,
-                reason: "podium ensembles keep no histories",
-            });
-        }
+        crate::ensemble::check_batch(
+            specs.len(),
+            &motions,
+            &options,
+            Err("podium ensembles keep no histories"),
+        )?;
         for (i, s) in specs.iter().enumerate() {
             let p = &s.podium;
             for (name, v) in [("b", p.b), ("h", p.h), ("g", p.g)] {
