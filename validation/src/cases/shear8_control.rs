@@ -91,6 +91,9 @@ pub struct History {
     pub story_force: Vec<Vec<f64>>,
     /// Control forces (kN; empty rows without a controller).
     pub control: Vec<Vec<f64>>,
+    /// Story damper forces `c |v|^alpha sgn v` (kN; 0 in a story without a damper), read
+    /// from the damper material of each story element.
+    pub damper_force: Vec<Vec<f64>>,
 }
 
 /// Peak absolute value per column.
@@ -215,19 +218,26 @@ pub fn run_fe(
     for _ in 0..steps {
         analysis.step(&mut d, dt)?;
         let mut below = 0.0;
-        let (mut drift, mut vel, mut acc, mut fs) = (vec![], vec![], vec![], vec![]);
+        let (mut drift, mut vel, mut acc, mut fs, mut fd) =
+            (vec![], vec![], vec![], vec![], vec![]);
         for s in 1..=8u32 {
             let node = NodeTag(s);
             let u = d.node_disp(node, 0)?;
             drift.push(u - below);
             vel.push(d.node_vel(node, 0)?);
             acc.push(d.node_accel_total(node, 0)?);
-            let f = d
-                .element(EleTag(s))?
-                .response(&Response::Material { index: 0 })
-                .and_then(|r| r.first().copied())
-                .unwrap_or(f64::NAN);
-            fs.push(f);
+            let material = |index: usize| -> Result<Option<f64>, ValidationError> {
+                Ok(d.element(EleTag(s))?
+                    .response(&Response::Material { index })
+                    .and_then(|r| r.first().copied()))
+            };
+            fs.push(material(0)?.unwrap_or(f64::NAN));
+            let has_damper = dmp[s as usize - 1].is_some();
+            fd.push(if has_damper {
+                material(1)?.unwrap_or(f64::NAN)
+            } else {
+                0.0
+            });
             below = u;
         }
         h.t.push(d.time());
@@ -235,6 +245,7 @@ pub fn run_fe(
         h.vel.push(vel);
         h.acc.push(acc);
         h.story_force.push(fs);
+        h.damper_force.push(fd);
         h.control
             .push(probe.as_ref().map_or_else(Vec::new, |p| p.last().1));
     }
@@ -273,6 +284,7 @@ pub fn run_linear(
                 .collect(),
         );
         h.control.push(sim.control[k].clone());
+        h.damper_force.push(vec![0.0; 8]);
     }
     Ok(h)
 }

@@ -7,7 +7,9 @@
 //! Table 2.4, Fig. 2.13 SMC on the original vs the first-story-disturbed (10 % stiffness and
 //! yield drift) structure. Checks are the text's claims (Section 2.6.3).
 
-use super::table2_4::{average, noniterative, noniterative_story, GENETIC_ROW};
+use super::table2_4::{
+    average, damper_scale, noniterative, noniterative_story, GENETIC_ROW, SMC_ROW,
+};
 use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
@@ -133,7 +135,12 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let passive = |label: &str, c: &[f64]| -> Result<Peaks, ValidationError> {
         Ok(Peaks::of(label, &fe(None, Some(c), &nominal)?))
     };
+    // the printed rows of Table 2.4 on our damper scale (table2.4's `damper_scale`)
+    let printed = |row: &[f64], factor: f64| -> Vec<f64> {
+        row.iter().map(|c| c * 1000.0 / factor).collect()
+    };
     let mut checks = Vec::new();
+    let mut diagnostics = serde_json::Map::new();
     let mut shown: Vec<Peaks> = vec![unc];
     match fig {
         Figure::F10 => {
@@ -167,7 +174,19 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 1.0,
                 "-",
             ));
-            shown.extend([smc, non, whole, peak]);
+            // the same measure for the printed SMC design of Table 2.4 on our scale
+            let scale = damper_scale(&motion)?;
+            let row = passive(
+                "Table 2.4 SMC row / damper scale",
+                &printed(&SMC_ROW, scale.factor),
+            )?;
+            diagnostics.insert(
+                "printed_smc_row_over_scale".into(),
+                json!({"damper_scale": scale.factor,
+                    "max_rel_acc_vs_active_smc": max_rel(&row.acc, &smc.acc),
+                    "drift_over_active_smc_min": min_ratio(&row.drift, &smc.drift)}),
+            );
+            shown.extend([smc, non, whole, peak, row]);
         }
         Figure::F11 => {
             let p_lc = passive("passive control from LC", &noniterative(&lqr_h, dt)?)?;
@@ -221,7 +240,36 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 0.25,
                 "-",
             ));
-            shown.extend([p_gen, p_lc, p_smc, p_smc_story]);
+            // the hybrid-genetic row on our damper scale (Table 2.3's passive case fits
+            // 20 MN(s/m)^0.5 / scale), and the printed SMC row on the same scale
+            let scale = damper_scale(&motion)?;
+            let p_gen_s = passive(
+                "hybrid genetic / damper scale",
+                &printed(&GENETIC_ROW, scale.factor),
+            )?;
+            let p_row_s = passive(
+                "Table 2.4 SMC row / damper scale",
+                &printed(&SMC_ROW, scale.factor),
+            )?;
+            checks.push(Check::at_most(
+                "largest drift ratio: passive from SMC / hybrid genetic on the damper scale",
+                max(&p_smc.drift) / max(&p_gen_s.drift),
+                1.0,
+                "-",
+            ));
+            checks.push(Check::at_most(
+                "largest drift ratio: passive from SMC (story-space error) / hybrid genetic on the damper scale",
+                max(&p_smc_story.drift) / max(&p_gen_s.drift),
+                1.0,
+                "-",
+            ));
+            diagnostics.insert(
+                "printed_rows_over_scale".into(),
+                json!({"damper_scale": scale.factor,
+                    "largest_drift_smc_row_over_genetic_row": max(&p_row_s.drift) / max(&p_gen_s.drift),
+                    "largest_acc_smc_row_over_genetic_row": max(&p_row_s.acc) / max(&p_gen_s.acc)}),
+            );
+            shown.extend([p_gen, p_lc, p_smc, p_smc_story, p_gen_s, p_row_s]);
         }
         Figure::F13 => {
             let dist = Peaks::of(
@@ -256,7 +304,24 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 0.8,
                 "-",
             ));
-            shown.extend([smc, dist, p_gen]);
+            let scale = damper_scale(&motion)?;
+            let p_gen_s = passive(
+                "hybrid genetic / damper scale",
+                &printed(&GENETIC_ROW, scale.factor),
+            )?;
+            checks.push(Check::at_most(
+                "active SMC largest drift ratio / hybrid genetic on the damper scale",
+                max(&smc.drift) / max(&p_gen_s.drift),
+                0.8,
+                "-",
+            ));
+            checks.push(Check::at_most(
+                "active SMC largest floor acceleration / hybrid genetic on the damper scale",
+                max(&smc.acc) / max(&p_gen_s.acc),
+                0.8,
+                "-",
+            ));
+            shown.extend([smc, dist, p_gen, p_gen_s]);
         }
     }
     let story = |v: &[f64]| -> Vec<(f64, f64)> {
@@ -285,9 +350,10 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "building": "Table 2.2, Steel01 stories (dy = 0.02 m, b = 0.1), no inherent damping",
             "active": "LQR (Q = I, R = 1e-7 I) folded into the alpha-OS; SMC alpha* = 0.9, u_max = 8500 kN, delta = 1e6 at the predictor",
             "passive": "Viscous(c_d, 0.5) per story, Newmark average acceleration, Krylov-Newton",
+            "damper_scale": "printed coefficients (Table 2.4) / the factor fitted to Table 2.3 columns (3), (7) (table2.4)",
         }),
         checks,
         plot: Some(plot),
-        tables: json!({ "runs": rows }),
+        tables: json!({ "runs": rows, "diagnostics": diagnostics }),
     })
 }

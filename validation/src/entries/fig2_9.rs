@@ -40,6 +40,7 @@ fn every_nth(h: &History, n: usize) -> History {
         acc: pick(&h.acc),
         story_force: pick(&h.story_force),
         control: pick(&h.control),
+        damper_force: pick(&h.damper_force),
     }
 }
 

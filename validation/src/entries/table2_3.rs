@@ -22,9 +22,9 @@ const LQR_ACC: [f64; 8] = [3.56, 3.63, 3.87, 4.11, 4.36, 3.97, 3.84, 4.80];
 const SMC_ACC: [f64; 8] = [3.83, 3.93, 3.10, 3.25, 3.27, 3.25, 3.25, 3.25];
 /// Table 2.3 columns (2), (3), (6), (7) as printed.
 const UNCONTROLLED_DRIFT: [f64; 8] = [4.77, 3.66, 3.17, 2.08, 2.41, 4.14, 3.46, 1.80];
-const PASSIVE_DRIFT: [f64; 8] = [2.33, 2.11, 2.08, 1.87, 1.68, 1.46, 1.11, 0.55];
+pub(super) const PASSIVE_DRIFT: [f64; 8] = [2.33, 2.11, 2.08, 1.87, 1.68, 1.46, 1.11, 0.55];
 const UNCONTROLLED_ACC: [f64; 8] = [6.39, 4.88, 4.56, 4.79, 5.64, 7.35, 5.91, 8.02];
-const PASSIVE_ACC: [f64; 8] = [2.88, 2.55, 2.73, 3.01, 3.35, 3.74, 4.11, 4.29];
+pub(super) const PASSIVE_ACC: [f64; 8] = [2.88, 2.55, 2.73, 3.01, 3.35, 3.74, 4.11, 4.29];
 
 pub(super) fn entry() -> Entry {
     Entry {

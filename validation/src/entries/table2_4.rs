@@ -6,16 +6,21 @@
 //! yield drift disturbed by 10 % (Figure 2.13). No weakening (`beta = 1`: the text designs
 //! dampers only). The hybrid-genetic row (Xie et al. 2018) is shown for reference.
 //!
-//! Our coefficients differ from the printed rows by a story-dependent factor (reported in
-//! `table_over_ours`: LC 0.59-9.2 in the DOF-space form of Eq. 2.41, SMC 2.2-16.6; with the
-//! error in story space 0.42-2.2 and 0.81-2.8), so not by a unit or factor convention (one
-//! constant): the control-force histories differ (the LQR weight scale is not stated in
-//! the text, see `LQR_R_SCALE`) and the text does not state its `W(t)`.
+//! The dissertation's damper coefficients are on another scale than a damper
+//! `F = c |v|^0.5 sgn v` in kN, m, s: its passive case of Table 2.3 ("20 MN(s/m)^0.5" per
+//! story) behaves as about 5.7 MN(s/m)^0.5 (reference/README.md; [`damper_scale`] fits the
+//! factor to columns (3) and (7)). On that scale the totals of our noniterative designs
+//! (Eq. 2.41 in DOF space) match Table 2.4's (LC 26.9, SMC 68.4); the story-by-story
+//! distribution does not (`table_over_ours_scaled`): the control-force histories differ
+//! (the LQR weight scale is not stated in the text, see `LQR_R_SCALE`) and the text does
+//! not state its `W(t)`.
 
+use super::table2_3::{PASSIVE_ACC, PASSIVE_DRIFT};
 use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use faer::Mat;
+use seisfe::motions::GroundMotion;
 use seisfe_control::{EquivalentAverage, NoniterativeDesign, ShearBuilding};
 use serde_json::json;
 
@@ -27,6 +32,73 @@ pub(super) const SMC_ROW: [f64; 8] = [13.3, 9.6, 5.1, 8.5, 9.9, 8.9, 7.7, 5.4];
 pub(super) const GENETIC_ROW: [f64; 8] = [12.4, 9.7, 7.9, 7.1, 6.5, 6.4, 8.3, 8.0];
 /// Upper bound of `c_d` (kN (s/m)^0.5).
 const C_MAX: f64 = 50_000.0;
+/// The passive case of Table 2.3: `c_d = 20 MN(s/m)^0.5` per story, as printed.
+const TABLE_2_3_C: f64 = 20_000.0;
+
+/// The factor between the dissertation's damper coefficients and ours (`c_ours =
+/// c_printed / factor`).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct DamperScale {
+    /// `c_printed / c_ours`.
+    pub factor: f64,
+    /// RMS relative misfit of the peak drifts and accelerations of the passive run with
+    /// `20 MN / factor` per story against Table 2.3 columns (3) and (7).
+    pub misfit: f64,
+}
+
+/// RMS relative misfit of the passive run with `c` per story against Table 2.3 (3), (7).
+fn table_2_3_misfit(motion: &GroundMotion, c: f64) -> Result<f64, ValidationError> {
+    let dt = motion.dt();
+    let steps = (motion.duration() / dt).round() as usize;
+    let h = run_fe(
+        motion,
+        dt,
+        steps,
+        &Stories::nominal(),
+        None,
+        Some((&[c; 8], 0.5)),
+    )?;
+    let drift_cm = peaks(&h.drift)
+        .iter()
+        .map(|d| 100.0 * d)
+        .collect::<Vec<_>>();
+    let sq = |ours: &[f64], table: &[f64]| -> f64 {
+        ours.iter()
+            .zip(table)
+            .map(|(o, t)| ((o - t) / t).powi(2))
+            .sum()
+    };
+    let total = sq(&drift_cm, &PASSIVE_DRIFT) + sq(&peaks(&h.acc), &PASSIVE_ACC);
+    Ok((total / 16.0).sqrt())
+}
+
+/// The dissertation's damper-coefficient scale, fitted to its own passive case: the factor
+/// `f` in `[1, 8]` for which dampers `20 MN(s/m)^0.5 / f` per story reproduce the peak
+/// drifts and accelerations of Table 2.3 columns (3) and (7) best (least RMS relative
+/// misfit, golden-section search to `0.01` in `f`). Independent of Table 2.4.
+pub(super) fn damper_scale(motion: &GroundMotion) -> Result<DamperScale, ValidationError> {
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let misfit = |f: f64| table_2_3_misfit(motion, TABLE_2_3_C / f);
+    let (mut a, mut b) = (1.0f64, 8.0f64);
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (misfit(x1)?, misfit(x2)?);
+    while b - a > 0.01 {
+        if f1 < f2 {
+            (b, x2, f2) = (x2, x1, f1);
+            x1 = b - g * (b - a);
+            f1 = misfit(x1)?;
+        } else {
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + g * (b - a);
+            f2 = misfit(x2)?;
+        }
+    }
+    let factor = 0.5 * (a + b);
+    Ok(DamperScale {
+        factor,
+        misfit: misfit(factor)?,
+    })
+}
 
 pub(super) fn entry() -> Entry {
     Entry {
@@ -119,7 +191,10 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let unc = run_fe(&motion, dt, steps, &nominal, None, None)?;
     let lqr = run_fe(&motion, dt, steps, &nominal, Some(Active::Lqr), None)?;
     let smc = run_fe(&motion, dt, steps, &nominal, Some(Active::Smc), None)?;
-    let designs = [
+    let scale = damper_scale(&motion)?;
+    let printed =
+        |row: &[f64]| -> Vec<f64> { row.iter().map(|c| c * 1000.0 / scale.factor).collect() };
+    let designs = vec![
         ("Passive control LC (noniterative)", noniterative(&lqr, dt)?),
         (
             "Passive control SMC (noniterative)",
@@ -145,6 +220,15 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "Hybrid genetic (Xie et al. 2018)",
             GENETIC_ROW.iter().map(|c| c * 1000.0).collect(),
         ),
+        (
+            "Hybrid genetic, printed / damper scale",
+            printed(&GENETIC_ROW),
+        ),
+        ("Table 2.4 LC row, printed / damper scale", printed(&LC_ROW)),
+        (
+            "Table 2.4 SMC row, printed / damper scale",
+            printed(&SMC_ROW),
+        ),
     ];
     let drift_ratio = |h: &History| -> Vec<f64> {
         peaks(&h.drift)
@@ -169,14 +253,16 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
     plot = plot.line("uncontrolled", story_line(&unc_dr));
     plot = plot.line("LQR (active)", story_line(&drift_ratio(&lqr)));
     plot = plot.line("SMC (active)", story_line(&drift_ratio(&smc)));
+    let max = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(*x));
+    let mut largest = Vec::new();
     for (name, c) in &designs {
         let h = run_fe(&motion, dt, steps, &nominal, None, Some((c, 0.5)))?;
         let dr = drift_ratio(&h);
+        largest.push(max(&dr));
         let acc = peaks(&h.acc);
         // the designs lower the largest story drift ratio (story-wise, the dampers move
         // yielding between stories: stories 3-4 may exceed their uncontrolled peaks)
         if !name.starts_with("Equivalent average SMC (peak") {
-            let max = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(*x));
             checks.push(Check::at_most(
                 format!("{name}: largest drift ratio below uncontrolled"),
                 max(&dr),
@@ -198,6 +284,33 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
         total(&designs[1].1),
         "MN(s/m)^0.5",
     ));
+    // the damper scale fitted to Table 2.3's passive case, then Table 2.4's totals
+    checks.push(Check::at_most(
+        "damper scale: 20 MN(s/m)^0.5 / scale per story vs Table 2.3 columns (3), (7), RMS relative misfit",
+        scale.misfit,
+        0.1,
+        "-",
+    ));
+    for (i, row, label) in [(0, LC_ROW, "LC"), (1, SMC_ROW, "SMC")] {
+        checks.push(Check::rel(
+            format!("Table 2.4 total c_d {label}: ours (noniterative) x damper scale"),
+            total(&designs[i].1) * scale.factor,
+            row.iter().sum(),
+            0.15,
+            "MN(s/m)^0.5",
+        ));
+    }
+    // our designs give the peak response of the printed ones (on the damper scale)
+    for (ours, row, label) in [(0, 8, "LC"), (1, 9, "SMC")] {
+        checks.push(Check::rel(
+            format!("largest drift ratio, ours (noniterative) from {label} vs Table 2.4 {label} row / damper scale"),
+            largest[ours],
+            largest[row],
+            0.2,
+            "%",
+        ));
+    }
+    let scaled = |c: &[f64]| -> Vec<f64> { c.iter().map(|x| x * scale.factor).collect() };
     // Figure 2.13: 10 % disturbance of story 1, SMC response nearly unchanged
     let disturbed = run_fe(
         &motion,
@@ -227,6 +340,7 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "weights": "W = I, trapezoidal in time",
             "passive_runs": "Newmark average acceleration, KrylovNewton (as table2.3's passive columns)",
             "dissertation_table_2_4": {"LC": LC_ROW, "SMC": SMC_ROW, "hybrid_genetic": GENETIC_ROW},
+            "damper_scale": "c_printed / c_ours, fitted to Table 2.3 columns (3), (7) (20 MN(s/m)^0.5 per story as printed)",
         }),
         checks,
         plot: Some(plot),
@@ -245,6 +359,63 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 "LC_story_space": ratio(&LC_ROW, &designs[2].1),
                 "SMC_story_space": ratio(&SMC_ROW, &designs[3].1),
             },
+            "damper_scale": {"factor": scale.factor, "table_2_3_rms_misfit": scale.misfit},
+            // the same on the dissertation's scale (ours x factor)
+            "table_over_ours_scaled": {
+                "LC_dof_space": ratio(&LC_ROW, &scaled(&designs[0].1)),
+                "SMC_dof_space": ratio(&SMC_ROW, &scaled(&designs[1].1)),
+            },
         }),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The identification pipeline of the entries, end to end on a case with a known answer:
+    /// the FE model with known per-story dampers `c_true` (record's first 8 s), its damper
+    /// forces taken as the "active" control forces (`U = -f_d`, the actuators that do what
+    /// the dampers do, Eq. 2.41 with `beta = 1`). The noniterative design (both error
+    /// forms) and the equivalent average must return `c_true` to round-off.
+    #[test]
+    fn designs_recover_the_dampers_that_generated_the_forces() {
+        let Ok(motion) = record() else {
+            println!("{} missing: skipped", crate::cases::shear8_control::RECORD);
+            return;
+        };
+        let dt = motion.dt();
+        let c_true = [9.0e3, 7.5e3, 6.0e3, 5.0e3, 4.0e3, 3.0e3, 2.5e3, 2.0e3];
+        let mut h = run_fe(
+            &motion,
+            dt,
+            1600,
+            &Stories::nominal(),
+            None,
+            Some((&c_true, 0.5)),
+        )
+        .unwrap();
+        h.control = h
+            .damper_force
+            .iter()
+            .map(|f| f.iter().map(|x| -x).collect())
+            .collect();
+        let designs = [
+            ("noniterative (DOF space)", noniterative(&h, dt).unwrap()),
+            (
+                "noniterative (story space)",
+                noniterative_story(&h, dt).unwrap(),
+            ),
+            ("equivalent average", average(&h, (0.0, 8.0)).unwrap()),
+        ];
+        for (name, c) in designs {
+            let worst = c
+                .iter()
+                .zip(&c_true)
+                .map(|(c, t)| (c - t).abs() / t)
+                .fold(0.0f64, f64::max);
+            println!("{name}: largest relative error {worst:.2e}");
+            assert!(worst < 1e-10, "{name}: {c:?} vs {c_true:?}");
+        }
+    }
 }
