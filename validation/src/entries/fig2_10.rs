@@ -258,6 +258,12 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 "-",
             ));
             checks.push(Check::at_most(
+                "passive from SMC: max story |peak accel - genetic| / genetic, on the damper scale",
+                max_rel(&p_smc.acc, &p_gen_s.acc),
+                0.25,
+                "-",
+            ));
+            checks.push(Check::at_most(
                 "largest drift ratio: passive from SMC (story-space error) / hybrid genetic on the damper scale",
                 max(&p_smc_story.drift) / max(&p_gen_s.drift),
                 1.0,

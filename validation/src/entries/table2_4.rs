@@ -8,12 +8,13 @@
 //!
 //! The dissertation's damper coefficients are on another scale than a damper
 //! `F = c |v|^0.5 sgn v` in kN, m, s: its passive case of Table 2.3 ("20 MN(s/m)^0.5" per
-//! story) behaves as about 5.7 MN(s/m)^0.5 (reference/README.md; [`damper_scale`] fits the
-//! factor to columns (3) and (7)). On that scale the totals of our noniterative designs
-//! (Eq. 2.41 in DOF space) match Table 2.4's (LC 26.9, SMC 68.4); the story-by-story
-//! distribution does not (`table_over_ours_scaled`): the control-force histories differ
-//! (the LQR weight scale is not stated in the text, see `LQR_R_SCALE`) and the text does
-//! not state its `W(t)`.
+//! story) behaves as about 6 MN(s/m)^0.5 per story (reference/README.md found 5 MN close;
+//! [`damper_scale`] fits the factor, 3.3, to columns (3) and (7)). On that scale the totals
+//! of our noniterative designs (Eq. 2.41 in DOF space) come within 10-12 % of Table 2.4's
+//! (LC 26.9, SMC 68.4) and their peak drifts within 13 % of the printed rows' (simulated on
+//! the same scale); the story-by-story distribution does not match
+//! (`table_over_ours_scaled`): the control-force histories differ (the LQR weight scale is
+//! not stated in the text, see `LQR_R_SCALE`) and the text does not state its `W(t)`.
 
 use super::table2_3::{PASSIVE_ACC, PASSIVE_DRIFT};
 use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
