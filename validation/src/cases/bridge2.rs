@@ -84,28 +84,29 @@ pub const EMBANKMENT_DAMPING: f64 = 0.10;
 pub const U_MAX: f64 = 2500.0;
 /// LQR output weights (Eq. 3.9): deck acceleration `q_a = 1e3` as in the text, bearing
 /// deformation `q_d = 1e4` per bearing (the text's `1e6` stiffens this model's bearings
-/// and raises the deck acceleration: chosen by trial, as the text chooses its weights).
+/// and raises the deck acceleration). `q_d` and [`LQR_R`] are the choice of the procedure
+/// [`tune`] on the Newhall record (the text chooses its weights by trial and error).
 pub const LQR_Q: (f64, f64) = (1e3, 1e4);
-/// LQR control weight `R = LQR_R I` per actuator (kN^-2): the text's `R = I` read in kN
-/// gives peak forces near 250 kN on this model; like the text's weights it is chosen by
-/// trial so that the forces use the 2500 kN of an actuator.
+/// LQR control weight `R = LQR_R I` per actuator (kN^-2), chosen by [`tune`] (the text's
+/// `R = I` read in kN gives peak forces below 10 kN on this model).
 pub const LQR_R: f64 = 1e-2;
 /// Deck width (m): the in-plan rotational inertia of a lumped deck mass `m` is `m b^2 / 12`
 /// (the explicit alpha-OS needs mass on every free DOF).
 pub const DECK_WIDTH: f64 = 12.0;
 /// Number of effective (mass) DOFs: deck x, y, rotation at 3 nodes, pier cap and pile cap x, y.
 const N_EFF: usize = 13;
-/// SMC: the text's state weights (Section 3.3.1) times this factor (with the text's values
-/// the surface locks the bearings and the saturated 2500 kN forces chatter, deck
-/// accelerations above 30 m/s^2; chosen by trial).
-pub const SMC_WEIGHT_SCALE: f64 = 1e-6;
-/// SMC `alpha*` (trial value: peak forces below 2500 kN per actuator).
+/// SMC: the text's state weights (Section 3.3.1) times this factor, the 1 on the other
+/// states unscaled (with the text's values the saturated 2500 kN forces chatter); chosen
+/// with [`SMC_ALPHA`] by the procedure [`tune`] on the Newhall record.
+pub const SMC_WEIGHT_SCALE: f64 = 1e-5;
+/// SMC `alpha*` of Eq. 2.39, chosen by [`tune`] (peak forces below the 2500 kN saturation).
 pub const SMC_ALPHA: f64 = 0.3;
 /// SMC sliding margin `delta` (kN t m/s; the text's 100 "kN kg m/s" makes the saturated
 /// Lyapunov term dominate).
 pub const SMC_DELTA: f64 = 1e-3;
-/// Bearing displacement (m) at which the controllers' design model takes the bearings'
-/// secant stiffness.
+/// Bearing displacement amplitude (m) at which the controllers' design model linearises
+/// the elastic-perfectly-plastic bearings: secant stiffness and the viscous damping of the
+/// same hysteresis loop ([`equivalent_bearing_damping`]).
 pub const DESIGN_BEARING_DISPLACEMENT: f64 = 0.15;
 /// Location names.
 pub const LOCATIONS: [&str; 3] = ["West end", "Pier top", "East end"];
@@ -191,13 +192,32 @@ pub enum Bearings {
 }
 
 /// Which active controller.
+///
+/// The LQR measures the dynamic state relative to the quasi-static support motion
+/// ([`SupportRelative`]): its outputs, the deck total acceleration (exact in these
+/// coordinates without the `H F_e` term of Eq. 3.6) and the bearing deformations, are
+/// physical. The SMC measures the absolute state, as UI-SIMCOR integrates Eq. 3.2 (Section
+/// 3.2: `X_s` absolute): its surface weights the deck displacements and velocities, which
+/// in absolute coordinates hold the deck still in space; and the device form of Eq. 2.40
+/// needs no separate `E F_e`, since the measured restoring force holds `K_sg X_g`. In
+/// support-relative coordinates the equivalent control `G` would cancel the excitation
+/// `-M R X_g''` and tie the deck to the ground (Newhall longitudinal: deck acceleration
+/// 2.07 -> 4.06 m/s^2, `J*` 1.13).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Active {
     /// Output-weighted LQR (Eq. 3.6-3.9), folded into the alpha-OS (Eq. 2.34).
-    Lqr,
+    Lqr {
+        /// Bearing-deformation weight `q_d` per bearing (the acceleration weight is
+        /// `LQR_Q.0`).
+        q_d: f64,
+        /// Control weight per actuator (kN^-2).
+        r: f64,
+    },
     /// SMC (Eq. 2.39-2.40), predictor form, with `alpha*` and the saturation force per
     /// actuator `u_max` (kN).
     Smc {
+        /// Factor on the Section 3.3.1 surface weights.
+        scale: f64,
         /// `alpha*` of Eq. 2.39.
         alpha: f64,
         /// Saturation per actuator (kN).
@@ -469,8 +489,9 @@ pub const DESIGN_DAMPING_FREQ: f64 = 5.0;
 
 /// The fixed-support models on the 13 mass DOFs with the 6 actuators (`[loc][dir]` order:
 /// west x, pier x, east x, west y, pier y, east y): without damping (the measured restoring
-/// force of the FE model holds all of its damping forces) and with the design damping; and
-/// the quasi-static influence `R` of the 6 support DOFs.
+/// force of the FE model holds all of its damping forces) and with the design damping
+/// (with, for a design case from [`design_case`], the [`equivalent_bearing_damping`] of its
+/// secant bearings); and the quasi-static influence `R` of the 6 support DOFs.
 pub fn state_space(case: &Case) -> Result<(StateSpace, StateSpace, Mat<f64>), ValidationError> {
     let mut d = model(&Case {
         dampers: false,
@@ -505,6 +526,15 @@ pub fn state_space(case: &Case) -> Result<(StateSpace, StateSpace, Mat<f64>), Va
         };
         a1 * k_ss[(i, j)] + ssi
     });
+    // the hysteretic damping of the linearised bearings, location totals
+    let cb = equivalent_bearing_damping(&case.bearings);
+    let tb = bearing_map();
+    let c = Mat::from_fn(n, n, |i, j| {
+        c[(i, j)]
+            + (0..6)
+                .map(|b| tb[(b, i)] * cb[b % 3] * tb[(b, j)])
+                .sum::<f64>()
+    });
     let build = |c: &Mat<f64>| {
         StateSpace::new(
             cm.mass.submatrix(0, 0, n, n),
@@ -516,6 +546,24 @@ pub fn state_space(case: &Case) -> Result<(StateSpace, StateSpace, Mat<f64>), Va
         .map_err(other)
     };
     Ok((build(&Mat::zeros(n, n))?, build(&c)?, r))
+}
+
+/// Viscous damping per location (kN s/m) equivalent to the hysteresis of the bearings of a
+/// design model (`Bearings::Epp(k_sec, d_y)`, secant at `d =` [`DESIGN_BEARING_DISPLACEMENT`]):
+/// the loop of amplitude `d` dissipates `W_D = 4 F_y (d - d_y)`, `F_y = k_sec d`, and
+/// Eq. 3.11 at the secant isolation frequency `Omega = sqrt(10 k_sec / m_deck)` gives
+/// `c = 4 W_D / (pi Omega (2 d)^2) = 4 k_sec (d - d_y) / (pi Omega d)` per bearing. Without it the design
+/// model sees an isolation mode with 0.2 % damping and the LQR adds damping force that the
+/// yielding bearings already provide. Zero for linear bearings.
+pub fn equivalent_bearing_damping(bearings: &Bearings) -> [f64; 3] {
+    let Bearings::Epp(k_sec, dy) = *bearings else {
+        return [0.0; 3];
+    };
+    let d = DESIGN_BEARING_DISPLACEMENT.max(dy);
+    let n: usize = COUNT.iter().sum();
+    let omega = (n as f64 * k_sec / (DECK.3 * 2.0 * SPAN)).sqrt();
+    let per = 4.0 * k_sec * (d - dy) / (std::f64::consts::PI * omega * d);
+    [0, 1, 2].map(|l| per * COUNT[l] as f64)
 }
 
 /// Bearing deformations of the dynamic state: rows `[dir][loc]` (6 x 13).
@@ -535,12 +583,11 @@ fn bearing_map() -> Mat<f64> {
 fn controller(
     ss: &StateSpace,
     design: &StateSpace,
-    r: &Mat<f64>,
     active: Active,
 ) -> Result<Box<dyn Controller>, ValidationError> {
     let count = |c: usize| COUNT[c % 3] as f64;
     Ok(match active {
-        Active::Lqr => {
+        Active::Lqr { q_d, r: r_w } => {
             let ta = Mat::from_fn(2, N_EFF, |row, i| f64::from(u8::from(i == 5 * row + 1)));
             let out = OutputMap::stack(&[
                 OutputMap::total_acceleration(design, ta.as_ref()).map_err(other)?,
@@ -552,69 +599,73 @@ fn controller(
             let q = Mat::from_fn(8, 8, |i, j| match (i == j, i < 2) {
                 (false, _) => 0.0,
                 (true, true) => LQR_Q.0,
-                (true, false) => LQR_Q.1 * count(i - 2),
+                (true, false) => q_d * count(i - 2),
             });
-            let rw = Mat::from_fn(6, 6, |i, j| if i == j { LQR_R / count(i) } else { 0.0 });
+            let rw = Mat::from_fn(6, 6, |i, j| if i == j { r_w / count(i) } else { 0.0 });
             let design =
                 LqrDesign::output_weighted(design, &out, q.as_ref(), rw.as_ref()).map_err(other)?;
             Box::new(LqrController::new(ss, &design).map_err(other)?)
         }
-        Active::Smc { alpha, u_max } => {
-            // Section 3.3.1's weights on bearing displacements, deck displacements and
-            // velocities (1 for the other states), per bearing
-            let tb = bearing_map();
-            let ns = 2 * N_EFF;
-            let mut q = Mat::<f64>::identity(ns, ns);
-            let mut add = |row: Vec<f64>, w: f64| {
-                let w = w * SMC_WEIGHT_SCALE;
-                for i in 0..ns {
-                    for j in 0..ns {
-                        q[(i, j)] += w * row[i] * row[j];
-                    }
-                }
-            };
-            for b in 0..6 {
-                let (dir, l) = (b / 3, b % 3);
-                let w = match (dir, l) {
-                    (0, _) => 1e8,
-                    (_, 1) => 750.0,
-                    _ => 1e7,
-                };
-                add(
-                    (0..ns)
-                        .map(|i| if i < N_EFF { tb[(b, i)] } else { 0.0 })
-                        .collect(),
-                    w * COUNT[l] as f64,
-                );
-            }
-            let unit = |i: usize| (0..ns).map(|j| f64::from(u8::from(j == i))).collect();
-            add(unit(5 + 1), 100.0);
-            for l in 0..3 {
-                add(unit(l), 1e4);
-                add(unit(N_EFF + l), 100.0);
-            }
-            let surface = SlidingSurface::new(design.a(), design.b(), q.as_ref()).map_err(other)?;
+        Active::Smc {
+            scale,
+            alpha,
+            u_max,
+        } => {
+            let surface = smc_surface(design, scale)?;
             let u_max: Vec<f64> = (0..6).map(|c| u_max * count(c)).collect();
             let params = SmcParameters {
                 alpha: vec![alpha; 6],
                 delta: vec![SMC_DELTA; 6],
                 u_max,
             };
-            let mr = ss.mass() * r;
-            Box::new(
-                SmcController::with_devices(ss, &surface, params)
-                    .map_err(other)?
-                    .with_device_location(ss, mr.as_ref())
-                    .map_err(other)?,
-            )
+            Box::new(SmcController::with_devices(ss, &surface, params).map_err(other)?)
         }
     })
 }
 
+/// The SMC sliding surface (Appendix A.1) on the design model: Section 3.3.1's weights on
+/// the bearing displacements (rows of the deformation map on the absolute state: deck minus
+/// pier cap at the pier, the deck at the abutments, whose ground is not a state), the deck
+/// displacements and velocities, times `scale`, plus 1 on every state.
+pub fn smc_surface(design: &StateSpace, scale: f64) -> Result<SlidingSurface, ValidationError> {
+    let tb = bearing_map();
+    let ns = 2 * N_EFF;
+    let mut q = Mat::<f64>::identity(ns, ns);
+    let mut add = |row: Vec<f64>, w: f64| {
+        let w = w * scale;
+        for i in 0..ns {
+            for j in 0..ns {
+                q[(i, j)] += w * row[i] * row[j];
+            }
+        }
+    };
+    for b in 0..6 {
+        let (dir, l) = (b / 3, b % 3);
+        let w = match (dir, l) {
+            (0, _) => 1e8,
+            (_, 1) => 750.0,
+            _ => 1e7,
+        };
+        add(
+            (0..ns)
+                .map(|i| if i < N_EFF { tb[(b, i)] } else { 0.0 })
+                .collect(),
+            w * COUNT[l] as f64,
+        );
+    }
+    let unit = |i: usize| (0..ns).map(|j| f64::from(u8::from(j == i))).collect();
+    add(unit(5 + 1), 100.0);
+    for l in 0..3 {
+        add(unit(l), 1e4);
+        add(unit(N_EFF + l), 100.0);
+    }
+    SlidingSurface::new(design.a(), design.b(), q.as_ref()).map_err(other)
+}
+
 /// The controllers' design model: the bearings linearised at their secant stiffness at
 /// [`DESIGN_BEARING_DISPLACEMENT`] (the elastic stiffness overstates the force of a yielded
-/// bearing several times).
-fn design_case(case: &Case) -> Case {
+/// bearing several times), their hysteresis as [`equivalent_bearing_damping`].
+pub fn design_case(case: &Case) -> Case {
     let bearings = match case.bearings {
         Bearings::Epp(k, dy) => Bearings::Epp(k * dy / DESIGN_BEARING_DISPLACEMENT.max(dy), dy),
         ref b => b.clone(),
@@ -637,19 +688,22 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Validat
         Some(a) => {
             let (ss, _, r) = state_space(case)?;
             let (_, design, _) = state_space(&design_case(case))?;
-            let inner = controller(&ss, &design, &r, a)?;
-            let supports = SUPPORTS
-                .iter()
-                .map(|&(n, k)| support_motion(inp, n, k))
-                .collect::<Result<Vec<_>, _>>()?;
-            let wrapped = SupportRelative::new(&ss, inner, r.as_ref(), supports).map_err(other)?;
-            let form = match a {
-                Active::Lqr => ControlForm::Folded,
-                Active::Smc { .. } => ControlForm::Predictor,
+            let inner = controller(&ss, &design, a)?;
+            // coordinates of each controller: see [`Active`]
+            let (measured, form): (Box<dyn Controller>, _) = match a {
+                Active::Lqr { .. } => {
+                    let supports = SUPPORTS
+                        .iter()
+                        .map(|&(n, k)| support_motion(inp, n, k))
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let wrapped =
+                        SupportRelative::new(&ss, inner, r.as_ref(), supports).map_err(other)?;
+                    (Box::new(wrapped), ControlForm::Folded)
+                }
+                Active::Smc { .. } => (inner, ControlForm::Predictor),
             };
-            let integ =
-                ControlledAlphaOs::new(0.0, Box::new(wrapped), form, &effective_dofs(), &ss, None)
-                    .map_err(other)?;
+            let integ = ControlledAlphaOs::new(0.0, measured, form, &effective_dofs(), &ss, None)
+                .map_err(other)?;
             probe = Some(integ.probe());
             Box::new(integ)
         }
@@ -774,11 +828,21 @@ pub struct Study {
     pub clamped: Vec<String>,
 }
 
-/// The SMC of Section 3.3.1: [`SMC_ALPHA`], saturated at 2500 kN per actuator.
+/// The SMC of Section 3.3.1: [`SMC_WEIGHT_SCALE`], [`SMC_ALPHA`], saturated at 2500 kN
+/// per actuator.
 pub fn smc() -> Active {
     Active::Smc {
+        scale: SMC_WEIGHT_SCALE,
         alpha: SMC_ALPHA,
         u_max: U_MAX,
+    }
+}
+
+/// The LQR of Section 3.3.1 with [`LQR_Q`] and [`LQR_R`].
+pub fn lqr() -> Active {
+    Active::Lqr {
+        q_d: LQR_Q.1,
+        r: LQR_R,
     }
 }
 
@@ -796,7 +860,7 @@ pub fn newhall_study(quick: bool) -> Result<(Input, Study, usize), ValidationErr
 pub fn study(inp: &Input, k: f64, substeps: usize) -> Result<Study, ValidationError> {
     let unc = run(&Case::uncontrolled(k), inp, substeps)?;
     let ip = run(&Case::initial_passive(k), inp, substeps)?;
-    let lqr = run(&Case::active(k, Active::Lqr), inp, substeps)?;
+    let lqr = run(&Case::active(k, lqr()), inp, substeps)?;
     let smc = run(&Case::active(k, smc()), inp, substeps)?;
     let (d_lqr, c_lqr) = optimal_passive(&lqr, inp, k)?;
     let (d_smc, c_smc) = optimal_passive(&smc, inp, k)?;
@@ -843,9 +907,10 @@ pub fn model_json() -> serde_json::Value {
         "input": "multi-support (Eq. 3.1-3.2), absolute coordinates: free field at the pier foundation, amplified at both abutments; baseline correction order 4",
         "design_damping": {"stiffness_proportional": DESIGN_DAMPING, "at_hz": DESIGN_DAMPING_FREQ, "plus": "SSI dashpots"},
         "lqr": {"form": "output-weighted (Eq. 3.6-3.9): y = [deck center total accelerations; bearing deformations]", "q_a": LQR_Q.0, "q_d_per_bearing": LQR_Q.1, "R_per_actuator": LQR_R, "integration": "alpha-OS, gains folded (Eq. 2.34)"},
-        "smc": {"weights": "Section 3.3.1 (1e8 longitudinal bearing displacements, 1e7 transverse abutment bearings, 750 transverse pier bearings, 100 deck center transverse displacement, 1e4 deck longitudinal displacements, 100 deck longitudinal velocities) times SMC_WEIGHT_SCALE, plus 1 on every state", "weight_scale": SMC_WEIGHT_SCALE, "delta": SMC_DELTA, "alpha_star": SMC_ALPHA, "u_max_per_actuator_kN": U_MAX, "integration": "alpha-OS, predictor form, device form Eq. 2.40, excitation term through the support accelerations"},
+        "smc": {"weights": "Section 3.3.1 (1e8 longitudinal bearing displacements, 1e7 transverse abutment bearings, 750 transverse pier bearings, 100 deck center transverse displacement, 1e4 deck longitudinal displacements, 100 deck longitudinal velocities) times SMC_WEIGHT_SCALE, plus 1 on every state", "weight_scale": SMC_WEIGHT_SCALE, "delta": SMC_DELTA, "alpha_star": SMC_ALPHA, "u_max_per_actuator_kN": U_MAX, "integration": "alpha-OS, predictor form, device form Eq. 2.40 on the absolute state (the measured restoring force holds K_sg X_g, so no separate E F_e)"},
         "design_bearing_secant_at_m": DESIGN_BEARING_DISPLACEMENT,
-        "controllers_measure": "the dynamic state x - R X_g (R = -K_ss^-1 K_sg), seisfe_control::SupportRelative",
+        "design_bearing_hysteretic_damping_kNs_m_per_location": equivalent_bearing_damping(&design_case(&Case::uncontrolled(BEARING.0)).bearings),
+        "controllers_measure": {"lqr": "the dynamic state x - R X_g (R = -K_ss^-1 K_sg), seisfe_control::SupportRelative", "smc": "the absolute state (Section 3.2: X_s absolute)"},
         "passive_integration": "Newmark average acceleration, KrylovNewton",
         "optimal_passive": "linear bearings k_eff (Eq. 3.10) and linear dampers C(Omega) (Eq. 3.11) per location and direction, Omega the dominant frequency of the free-field component's Fourier spectrum",
     })
@@ -867,6 +932,66 @@ mod tests {
                 assert!((sum - expect).abs() < 1e-9, "dof {i} dir {dir}: {sum}");
             }
         }
+    }
+
+    /// The SMC surface of every isolation system of Section 3.4.2 makes the reduced motion on
+    /// the surface stable (Appendix A.1: eigenvalues of `A11 - A12 P1` in the left half
+    /// plane), with the Eq. a.5 residual at round-off; `P B` is invertible (Eq. 2.39).
+    #[test]
+    fn smc_surface_is_stable_for_every_isolation_system() {
+        for k in [2500.0, 5000.0, 10000.0, 15000.0] {
+            let (_, design, _) = state_space(&design_case(&Case::uncontrolled(k))).unwrap();
+            let surface = smc_surface(&design, SMC_WEIGHT_SCALE).unwrap();
+            let eig = surface.reduced.eigenvalues().unwrap();
+            let max_re = eig.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+            assert!(max_re < 0.0, "k = {k}: eigenvalue real part {max_re}");
+            assert!(
+                surface.residual < 1e-10,
+                "k = {k}: residual {}",
+                surface.residual
+            );
+            let params = SmcParameters::uniform(6, SMC_ALPHA, SMC_DELTA, U_MAX);
+            assert!(SmcController::with_devices(&design, &surface, params).is_ok());
+        }
+    }
+
+    /// The design damping of an EPP bearing dissipates per cycle what the bearing itself
+    /// dissipates on a harmonic cycle of amplitude `DESIGN_BEARING_DISPLACEMENT`: the loop
+    /// area of the bearing material integrated numerically against `pi c Omega d^2`.
+    #[test]
+    fn equivalent_damping_dissipates_the_bearing_loop() {
+        let k0 = BEARING.0;
+        let design = design_case(&Case::uncontrolled(k0));
+        let Bearings::Epp(k_sec, _) = design.bearings else {
+            panic!("design bearings are EPP")
+        };
+        let c = equivalent_bearing_damping(&design.bearings)[0] / COUNT[0] as f64;
+        let omega = (10.0 * k_sec / (DECK.3 * 2.0 * SPAN)).sqrt();
+        let d = DESIGN_BEARING_DISPLACEMENT;
+        let b = ElastomericBearing {
+            shear: BearingShear::ElasticPerfectlyPlastic {
+                k: k0,
+                dy: BEARING.1,
+            },
+            axial_k: 1.0,
+        };
+        let mut m = b.shear_material().unwrap();
+        // one cycle to settle the loop, then integrate F du over the second
+        let n = 20000;
+        let mut w = 0.0;
+        let (mut u0, mut f0) = (0.0, 0.0);
+        for i in 1..=2 * n {
+            let u = d * (2.0 * std::f64::consts::PI * i as f64 / n as f64).sin();
+            m.set_trial(u, 0.0).unwrap();
+            m.commit();
+            let f = m.stress();
+            if i > n {
+                w += 0.5 * (f + f0) * (u - u0);
+            }
+            (u0, f0) = (u, f);
+        }
+        let viscous = std::f64::consts::PI * c * omega * d * d;
+        assert!((w - viscous).abs() < 1e-3 * w, "{w} vs {viscous}");
     }
 
     /// The longitudinal isolated mode: the rigid deck (mass `rho 2 L`) on the ten bearings,
