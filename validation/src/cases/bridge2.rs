@@ -890,6 +890,103 @@ pub fn study(inp: &Input, k: f64, substeps: usize) -> Result<Study, ValidationEr
     })
 }
 
+/// Grid of the LQR tuning ([`tune`]): bearing weight `q_d` per bearing, then control weight
+/// `R` per actuator (decades; `q_a` stays the text's `1e3`).
+pub const LQR_GRID: ([f64; 5], [f64; 4]) = ([1e2, 1e3, 1e4, 1e5, 1e6], [1e-3, 1e-2, 1e-1, 1.0]);
+/// Grid of the SMC tuning ([`tune`]): weight scale (decades), then `alpha*`.
+pub const SMC_GRID: ([f64; 5], [f64; 5]) =
+    ([1e-8, 1e-7, 1e-6, 1e-5, 1e-4], [0.1, 0.3, 0.5, 0.7, 0.9]);
+
+/// One point of the tuning grid.
+#[derive(Clone, Debug)]
+pub struct Trial {
+    /// The controller tried.
+    pub active: Active,
+    /// `J*` per direction (NaN when the run failed).
+    pub j: [f64; 2],
+    /// Peak force per actuator (kN).
+    pub peak_force: f64,
+    /// Whether the run stayed below the actuator capacity and finite.
+    pub feasible: bool,
+}
+
+/// The tuning procedure's result: every trial and the choice per controller.
+#[derive(Clone, Debug)]
+pub struct Tuning {
+    /// LQR trials over [`LQR_GRID`].
+    pub lqr: Vec<Trial>,
+    /// SMC trials over [`SMC_GRID`].
+    pub smc: Vec<Trial>,
+    /// The chosen LQR (`None`: no feasible point).
+    pub best_lqr: Option<Active>,
+    /// The chosen SMC.
+    pub best_smc: Option<Active>,
+}
+
+/// The reproducible stand-in for the text's trial and error (Section 3.3.1): on the bridge
+/// with the [`BEARING`] stiffness under `inp` (the Newhall record only; the other records
+/// and stiffnesses of fig3.10 and fig3.11 are then out-of-sample), every point of
+/// [`LQR_GRID`] and [`SMC_GRID`] is run; a point is feasible when its peak force per
+/// actuator stays below [`U_MAX`] (unsaturated) and its response finite; the choice
+/// minimises the larger of the two directions' `J*` (Eq. 3.12).
+pub fn tune(inp: &Input, substeps: usize) -> Result<Tuning, ValidationError> {
+    let k = BEARING.0;
+    let unc = run(&Case::uncontrolled(k), inp, substeps)?;
+    let index = (0..2)
+        .map(|dir| PerformanceIndex::new(&unc.demands(dir)).map_err(other))
+        .collect::<Result<Vec<_>, _>>()?;
+    let trial = |active: Active| -> Trial {
+        let Ok(h) = run(&Case::active(k, active), inp, substeps) else {
+            return Trial {
+                active,
+                j: [f64::NAN; 2],
+                peak_force: f64::NAN,
+                feasible: false,
+            };
+        };
+        let j = [0, 1].map(|dir| index[dir].evaluate(&h.demands(dir)).unwrap_or(f64::NAN));
+        let peak_force = h.control_peak();
+        let feasible = j.iter().all(|v| v.is_finite()) && peak_force < U_MAX * (1.0 - 1e-9);
+        Trial {
+            active,
+            j,
+            peak_force,
+            feasible,
+        }
+    };
+    let best = |trials: &[Trial]| {
+        trials
+            .iter()
+            .filter(|t| t.feasible)
+            .min_by(|a, b| a.j[0].max(a.j[1]).total_cmp(&b.j[0].max(b.j[1])))
+            .map(|t| t.active)
+    };
+    let lqr: Vec<Trial> = LQR_GRID
+        .0
+        .iter()
+        .flat_map(|&q_d| LQR_GRID.1.iter().map(move |&r| Active::Lqr { q_d, r }))
+        .map(trial)
+        .collect();
+    let smc: Vec<Trial> = SMC_GRID
+        .0
+        .iter()
+        .flat_map(|&scale| {
+            SMC_GRID.1.iter().map(move |&alpha| Active::Smc {
+                scale,
+                alpha,
+                u_max: U_MAX,
+            })
+        })
+        .map(trial)
+        .collect();
+    Ok(Tuning {
+        best_lqr: best(&lqr),
+        best_smc: best(&smc),
+        lqr,
+        smc,
+    })
+}
+
 /// The substitute model's parameters, for the entries' `inputs`.
 pub fn model_json() -> serde_json::Value {
     serde_json::json!({

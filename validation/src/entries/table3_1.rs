@@ -4,7 +4,9 @@
 //! LQR), LQR and SMC; peak bearing displacements per location, deck acceleration at the
 //! bridge center and `J*` (Eq. 3.12), beside the dissertation's columns.
 
-use crate::cases::bridge2::{model_json, newhall_study, CASES, DIRECTIONS, LOCATIONS};
+use crate::cases::bridge2::{
+    lqr, model_json, newhall_study, smc, tune, Active, Trial, CASES, DIRECTIONS, LOCATIONS,
+};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use serde_json::json;
@@ -121,6 +123,30 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "kN",
         ));
     }
+    // the tuning procedure (full record only): the constants are its choice
+    let mut tuning = serde_json::Value::Null;
+    if !opts.quick {
+        let t = tune(&inp, substeps)?;
+        let grid = |trials: &[Trial]| -> Vec<serde_json::Value> {
+            trials
+                .iter()
+                .map(|t| json!({"controller": format!("{:?}", t.active), "J_star": t.j, "peak_force_per_actuator_kN": t.peak_force, "feasible": t.feasible}))
+                .collect()
+        };
+        for (what, chosen, constants) in [("LQR", t.best_lqr, lqr()), ("SMC", t.best_smc, smc())] {
+            let (chosen, constants) = (weights(chosen), weights(Some(constants)));
+            for i in 0..2 {
+                checks.push(Check::abs(
+                    format!("{what}: weight {i} of the constants is the tuning's choice (log10)"),
+                    chosen[i].log10(),
+                    constants[i].log10(),
+                    1e-12,
+                    "-",
+                ));
+            }
+        }
+        tuning = json!({"procedure": "Newhall, bearing k = 5000 kN/m: minimise max(J*_L, J*_T) over the grid, peak force per actuator below 2500 kN", "lqr": grid(&t.lqr), "smc": grid(&t.smc)});
+    }
     let mut plot = Plot::new(
         "Figure 3.7: transverse deck total acceleration at the bridge center",
         "time (s)",
@@ -144,7 +170,17 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         inputs,
         checks,
         plot: Some(plot),
-        tables: json!({"cases": rows, "pga": pgas, "dissertation_columns": ["Uncontrolled", "Initial passive", "Optimal passive", "LQR", "SMC"],
+        tables: json!({"cases": rows, "pga": pgas, "tuning": tuning, "dissertation_columns": ["Uncontrolled", "Initial passive", "Optimal passive", "LQR", "SMC"],
             "dissertation_rows": "west end, pier top, east end du (m), a_m (m/s^2), J*"}),
     })
+}
+
+/// The two tuned weights of a controller (`q_d`, `R` of the LQR; scale, `alpha*` of the SMC),
+/// NaN when none was feasible.
+fn weights(a: Option<Active>) -> [f64; 2] {
+    match a {
+        Some(Active::Lqr { q_d, r }) => [q_d, r],
+        Some(Active::Smc { scale, alpha, .. }) => [scale, alpha],
+        None => [f64::NAN; 2],
+    }
 }
