@@ -12,6 +12,12 @@
 //! `with_device_location(ss, M_ss R)` then carries the excitation term `E F_e` of Eq. 2.39
 //! exactly. The restoring force is passed through unchanged (the absolute `F_s = K_ss x +
 //! K_sg X_g` of the linear part equals `K_ss y`).
+//!
+//! The coordinates change what a sliding surface's weights mean: on the dynamic state the
+//! equivalent control cancels `-M_ss R X_g''`, which drives an isolated structure to follow
+//! its supports (its total acceleration towards theirs). A surface meant to hold a deck still
+//! in space acts on the absolute state instead, where the device form (Eq. 2.40) needs no
+//! separate `E F_e`: the measured `F_s` holds `K_sg X_g`.
 
 use crate::controller::{Controller, Measurement};
 use crate::dense::{check_finite, check_shape, solve};

@@ -21,6 +21,9 @@
 //! * devices: nonlinear fluid dampers `C_d = 1.09 MN (s/m)^0.35`, `alpha_d = 0.35`, one per
 //!   bearing and direction (initial passive design); actuators at each location in both
 //!   directions (LQR, SMC); linear bearings and dampers of the optimal passive design.
+//! * controllers: the LQR on the support-relative state, the SMC on the absolute state (see
+//!   [`Active`]), both designed on the bearings linearised at
+//!   [`DESIGN_BEARING_DISPLACEMENT`] ([`design_case`]), weights from [`tune`].
 //!
 //! Units kN, m, s, t.
 
@@ -1005,6 +1008,7 @@ pub fn model_json() -> serde_json::Value {
         "design_damping": {"stiffness_proportional": DESIGN_DAMPING, "at_hz": DESIGN_DAMPING_FREQ, "plus": "SSI dashpots"},
         "lqr": {"form": "output-weighted (Eq. 3.6-3.9): y = [deck center total accelerations; bearing deformations]", "q_a": LQR_Q.0, "q_d_per_bearing": LQR_Q.1, "R_per_actuator": LQR_R, "integration": "alpha-OS, gains folded (Eq. 2.34)"},
         "smc": {"weights": "Section 3.3.1 (1e8 longitudinal bearing displacements, 1e7 transverse abutment bearings, 750 transverse pier bearings, 100 deck center transverse displacement, 1e4 deck longitudinal displacements, 100 deck longitudinal velocities) times SMC_WEIGHT_SCALE, plus 1 on every state", "weight_scale": SMC_WEIGHT_SCALE, "delta": SMC_DELTA, "alpha_star": SMC_ALPHA, "u_max_per_actuator_kN": U_MAX, "integration": "alpha-OS, predictor form, device form Eq. 2.40 on the absolute state (the measured restoring force holds K_sg X_g, so no separate E F_e)"},
+        "controller_weights": "chosen by bridge2::tune on Newhall with k = 5000 kN/m (grid in table3.1); the other stiffnesses (fig3.10) and records (fig3.11) run the same controllers out of sample",
         "design_bearing_secant_at_m": DESIGN_BEARING_DISPLACEMENT,
         "design_bearing_hysteretic_damping_kNs_m_per_location": equivalent_bearing_damping(&design_case(&Case::uncontrolled(BEARING.0)).bearings),
         "controllers_measure": {"lqr": "the dynamic state x - R X_g (R = -K_ss^-1 K_sg), seisfe_control::SupportRelative", "smc": "the absolute state (Section 3.2: X_s absolute)"},
