@@ -81,9 +81,16 @@ impl ImpactPhase {
         (m, m * (-2.0 * theta / (self.n * self.n)))
     }
 
-    /// Whether the impact ends at `theta`: `|θ| > 1.1 θ_i` (Eq. 4.35).
-    pub fn releases(&self, theta: f64) -> bool {
-        theta.abs() > RELEASE * self.theta_i
+    /// Whether the impact ends at `(theta, omega)`: `|θ| > 1.1 θ_i` (Eq. 4.35), or the body
+    /// has turned back, `θ̇` against `θ̇_i` (`θ̇ θ̇_i < 0`). The second test is the first
+    /// phenomenon the text gives for Eq. 4.35 ("the system moves away from impact shortly
+    /// after the initiation of forces"): a rigid body dissipates only `E_ini (1 - r²)` and
+    /// passes `θ = 0` with the sign of `θ̇_i`, so for it the test never fires; a flexible body
+    /// whose base rotation rate reverses with the vibration of the body inside `θ_i` would
+    /// otherwise be pushed away from `θ = 0` by the moment of fixed sign, which then no longer
+    /// opposes the motion (it supplies energy instead of dissipating it).
+    pub fn releases(&self, theta: f64, omega: f64) -> bool {
+        theta.abs() > RELEASE * self.theta_i || omega * self.sign < 0.0
     }
 }
 
@@ -167,7 +174,9 @@ impl ImpactRockingParams {
 /// `½ I_o θ̇² + m_r g (R cos(α - |θ|) - h) + m_b g b sin|θ|`, with
 /// `I_o = m_r (b² + h²) + m_b b²` about the pivot, `R = √(b² + h²)`, `α = atan(b / h)`.
 /// The restitution factor is `r_er` when the right corner lands (`θ > 0` closing) and
-/// `r_el` when the left one does. It releases when `|θ| > 1.1 θ_i` (Eq. 4.35). Within a step
+/// `r_el` when the left one does. It releases when `|θ| > 1.1 θ_i` (Eq. 4.35) or when the
+/// body turns back before passing through the impact (`θ̇` against `θ̇_i`, see
+/// [`ImpactPhase::releases`]). Within a step
 /// the force is a smooth function of `θ` alone, so the tangent is exact.
 #[derive(Clone, Debug)]
 pub struct ZeroLengthImpactRocking {
@@ -258,11 +267,12 @@ impl Element for ZeroLengthImpactRocking {
         k[(5, 2)] -= self.k;
     }
     fn initial_stiffness(&self, _k: MatMut<'_, f64>) {}
-    /// Accepts the step, then checks release (Eq. 4.35) and activation (Eq. 4.34) on the
+    /// Accepts the step, then checks release (Eq. 4.35, or a turn back) and activation
+    /// (Eq. 4.34) on the
     /// converged state; the force of the next trial follows the new status.
     fn commit(&mut self) -> Result<(), ElementError> {
         self.active = match self.active {
-            Some(imp) if imp.releases(self.theta) => None,
+            Some(imp) if imp.releases(self.theta, self.omega) => None,
             Some(imp) => Some(imp),
             None => self.p.activation(self.theta, self.omega),
         };

@@ -1,6 +1,6 @@
 //! ZeroLengthImpactRocking (Section 4.3.3): tangent = FD derivative of the force (proptest),
 //! the impact dissipates E_ini (1 - r²) (Eq. 4.32), its peak equals m_t g / 2 + Cp |θ̇_i|
-//! (Eq. 4.33), activation (Eq. 4.34) and release (Eq. 4.35), pivot-dependent restitution,
+//! (Eq. 4.33), activation (Eq. 4.34) and release (Eq. 4.35, and on turning back), pivot-dependent restitution,
 //! commit/revert and bad input.
 
 mod common;
@@ -161,6 +161,33 @@ fn release_beyond_1_1_theta_i_and_restitution_by_pivot() {
     e.commit().unwrap();
     assert!(!e.is_active());
     assert_eq!(impact(&e), vec![0.0; 5]);
+}
+
+/// The first phenomenon of Eq. 4.35 ("moves away from impact shortly after the initiation
+/// of forces") inside `θ_i`: a body whose `θ̇` turns against `θ̇_i` is released at once, so
+/// the moment of fixed sign never pushes it along its motion; a rigid body passing through
+/// `θ = 0` with `θ̇` of the sign of `θ̇_i` keeps it.
+#[test]
+fn turning_back_inside_theta_i_releases() {
+    let p = fig436();
+    let mut e = activated(p, 1e-7, -0.4);
+    let ti = impact(&e)[3];
+    // through theta = 0, slower but in the same direction: still active, moment opposes
+    set(&mut e, -0.5 * ti, -0.1);
+    e.commit().unwrap();
+    assert!(e.is_active());
+    let m = e.resisting_force()[2];
+    assert!(m < 0.0 && m * -0.1 > 0.0, "{m}");
+    // turned back (thetadot > 0) well inside 1.1 theta_i: released, no force
+    set(&mut e, -0.4 * ti, 1e-3);
+    e.commit().unwrap();
+    assert!(!e.is_active());
+    assert!(e.resisting_force().iter().all(|&f| f == 0.0));
+    // the same from the left side
+    let mut e = activated(p, -1e-7, 0.4);
+    set(&mut e, -2e-7, -1e-3);
+    e.commit().unwrap();
+    assert!(!e.is_active());
 }
 
 #[test]

@@ -15,8 +15,9 @@ const MODEL: &str = "ImpactRockingOde";
 /// `I_o θ̈ = -M_s(θ) - M_i(θ) + m_r g h sin θ + m_r h ü_g cos θ` (counter-clockwise `θ`),
 /// `I_o = m_r (b² + h²) + m_b b²`, `M_s = My clamp(θ / θ_y, -1, 1)` the rigid-plastic
 /// spring, `M_i` the impact moment of Eq. 4.32 with its constants fixed at activation. The
-/// activation (Eq. 4.34) and release (Eq. 4.35) conditions are events located on the dense
-/// output (continuous in time, where the FE model checks them once per step).
+/// activation (Eq. 4.34) and release (Eq. 4.35, or the turn back `θ̇ θ̇_i < 0` of
+/// [`ImpactPhase::releases`]) conditions are events located on the dense output (continuous
+/// in time, where the FE model checks them once per step).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ImpactRockingOde {
     /// The impact model's parameters.
@@ -58,22 +59,26 @@ impl EventSystem<2> for System<'_> {
         [y[1], m / p.pivot_inertia()]
     }
     fn n_events(&self) -> usize {
-        1
+        2
     }
-    fn event(&self, _k: usize, _t: f64, y: &[f64; 2]) -> f64 {
-        match &self.impact {
-            Some(i) => y[0].abs() - 1.1 * i.theta_i,
-            None => self
+    /// Event 0: activation `|θ| - θ_i` falling, or release `|θ| - 1.1 θ_i` rising; event 1
+    /// (active only): the turn back `θ̇ θ̇_i` falling through 0.
+    fn event(&self, k: usize, _t: f64, y: &[f64; 2]) -> f64 {
+        match (&self.impact, k) {
+            (Some(i), 0) => y[0].abs() - 1.1 * i.theta_i,
+            (Some(i), _) => y[1] * i.sign,
+            (None, 0) => self
                 .ode
                 .params
                 .phase_at(y[0], y[1])
                 .map_or(1.0, |i| y[0].abs() - i.theta_i),
+            (None, _) => 1.0,
         }
     }
-    fn direction(&self, _k: usize) -> Direction {
-        match self.impact {
-            Some(_) => Direction::Rising,
-            None => Direction::Falling,
+    fn direction(&self, k: usize) -> Direction {
+        match (self.impact, k) {
+            (Some(_), 0) => Direction::Rising,
+            _ => Direction::Falling,
         }
     }
     fn on_event(&mut self, _k: usize, t: f64, y: &mut [f64; 2]) -> EventAction {
