@@ -105,6 +105,17 @@ impl HalfSpace {
     }
 }
 
+impl FootingImpedance {
+    /// Period `T_v = 2π √(m / K_v)` of a rigid body of mass `mass` bouncing on the vertical
+    /// spring: the shortest mode the support adds to an augmented DRB, which the time step
+    /// must resolve (the rocking pivot loads the same spring at every impact). `mass > 0`,
+    /// else [`FeError::BadParameter`].
+    pub fn vertical_period(&self, mass: f64) -> Result<f64, FeError> {
+        let m = positive(MODEL, "mass", mass)?;
+        Ok(2.0 * std::f64::consts::PI * (m / self.k_v).sqrt())
+    }
+}
+
 /// Tag of the massless foundation slab node of an augmented DRB.
 pub(crate) const SLAB: NodeTag = NodeTag(1000);
 
@@ -188,6 +199,35 @@ mod tests {
         assert!((f.k_r / half.k_r - 8.0).abs() < 1e-12);
         assert!((f.c_v / half.c_v - 4.0).abs() < 1e-12);
         assert!((f.c_r / half.c_r - 16.0).abs() < 1e-12);
+    }
+
+    /// `T_v = 2π √(m / K_v)` equals `2π √(δ / g)` with `δ` the static settlement of the
+    /// augmented DRB's base under its weight after the FE gravity stage, less the share of
+    /// the contact fibers in series (`E_f A` 7500 times `K_v` here).
+    #[test]
+    fn vertical_period_from_the_static_settlement() {
+        use crate::fe::DeformableRockingBody;
+        use crate::rigid::RigidBlock;
+        let soil = HalfSpace::new(2.5, 1000.0, 0.3).unwrap();
+        let (b, h, t, m) = (2.0, 6.0, 1.0, 25.0 * 4.0 * 12.0);
+        let mut drb = DeformableRockingBody::new(RigidBlock::new(b, h).unwrap(), m).unwrap();
+        drb.support = Some(soil);
+        let model = drb.build().unwrap();
+        let settlement = -model.domain.node_disp(model.base, 1).unwrap();
+        let g = drb.block.g();
+        let tv = soil
+            .rectangular(b, 0.5 * t)
+            .unwrap()
+            .vertical_period(m)
+            .unwrap();
+        // the fibers' share W / (E_f 2 b t) of the settlement, in series with K_v
+        let soil_settlement = settlement - m * g / (drb.e_f * 2.0 * b * t);
+        let from_settlement = 2.0 * std::f64::consts::PI * (soil_settlement / g).sqrt();
+        assert!(
+            (tv / from_settlement - 1.0).abs() < 1e-9,
+            "{tv} vs {from_settlement}"
+        );
+        assert!(soil.circular(1.0).unwrap().vertical_period(0.0).is_err());
     }
 
     #[test]

@@ -176,7 +176,7 @@ pub(super) fn inputs(t_end: f64, quick: bool) -> serde_json::Value {
         "analytical": "rigid block 2b x 2h = 240 x 1296 in, Housner impacts r = 1 - 1.5 sin^2 alpha (tan alpha = 0.185)",
         "sm": "ElasticBilin(My/1e-5, 0, 1e-5) + Viscous(c of Eq. 4.31), dI = 4/3 m R^2 sin^2 alpha",
         "drb": "101 ENT(E_f) fibers over 240 x 18 in, dI = 1/3 m R^2 sin^2 alpha",
-        "augmented_drb": "DRB (E_f = 30e9) on a massless slab on Gazetas springs/dashpots, rho = 2.5 t/m^3, Vs = 1000 m/s, nu = 0.3 (our choice)",
+        "augmented_drb": "DRB (E_f = 30e9) on a massless slab on Gazetas springs/dashpots, rho = 2.5 t/m^3, Vs = 1000 m/s, nu = 0.3 (our choice), dt = 0.5 ms (100 steps per vertical period of the wall on the support)",
         "impact": "two ZeroLengthImpactRocking (one per pivot), r = 0.9, Cp = 850 k-in/(rad s), thetadot_min = 0.01 (our choice, fig4.36's; 0.1 as sensitivity), m_r = m at h = 648 in (the element's point-mass E_ini), rotational spring My = m g b, dI = 4/3 m b^2, Newmark gamma = 1 (our choice)",
         "newmark_beta": "(gamma + 1/2)^2 / 4",
         "duration_s": t_end,

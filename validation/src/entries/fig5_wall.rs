@@ -112,7 +112,7 @@ pub(super) enum Model {
     Sm,
     /// DRB with contact stiffness `E_f` (kip/in³).
     Drb(f64),
-    /// Augmented DRB (`E_f = 30e9`) on the half-space [`soil`].
+    /// Augmented DRB (`E_f = 30e9`) on the half-space [`soil`], run at [`augmented_dt`].
     AugmentedDrb,
     /// Two impact elements (`r`, `C_p`, `θ̇_min`) and the rotational spring (Fig. 5.13).
     Impact(f64, f64, f64),
@@ -127,6 +127,24 @@ pub(super) fn soil() -> Result<HalfSpace, ValidationError> {
     // 1 kip s²/in⁴ = (4448.2216 N s² / 0.0254 m) / (0.0254 m)³ in kg/m³
     let kg_m3 = 4448.2216152605 / 0.0254_f64.powi(4);
     HalfSpace::new(2.5e3 / kg_m3, 1000.0 * IN_PER_M, 0.3).map_err(err)
+}
+
+/// Steps per vertical period `T_v` of the wall on the support that the augmented DRB's time
+/// step resolves.
+const STEPS_PER_TV: f64 = 100.0;
+
+/// Time step of the augmented DRB: the record's 5 ms divided into the fewest equal steps
+/// no longer than `T_v / 100`, `T_v = 2π √(m / K_v)` the wall bouncing on the support's
+/// vertical spring (0.054 s with [`soil`]: `dt` = 0.5 ms). At 5 ms (11 steps per `T_v`)
+/// the rigid wall overturns after 24 s under the record; its peak converges as `dt` falls
+/// (0.93 α at 2 ms, 0.89 α at 1 ms, 0.800 α at 0.5 ms, 0.802 α at 0.2 ms).
+pub(super) fn augmented_dt() -> Result<f64, ValidationError> {
+    let tv = soil()?
+        .rectangular(half_sizes().0, TW / 2.0)
+        .and_then(|f| f.vertical_period(mass()))
+        .map_err(err)?;
+    let dt = 5e-3;
+    Ok(dt / (dt * STEPS_PER_TV / tv).ceil())
 }
 
 impl Model {
