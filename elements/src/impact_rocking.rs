@@ -168,7 +168,8 @@ impl ImpactRockingParams {
 ///
 /// The activation and release conditions are checked on the converged state of each step
 /// (in [`Element::commit`]): an inactive element activates when `|θ| < θ_i`, the body moves
-/// towards `θ = 0` (`θ θ̇ < 0`, Eq. 4.34 for either side) and `|θ̇| > θ̇_min`, with
+/// towards `θ = 0` (`θ θ̇ < 0`, Eq. 4.34 for either side) and `|θ̇| > θ̇_min` at this and at
+/// the previous converged step (the approach persists over a step), with
 /// `n = E_ini (1 - r²) / (2 b √π (m_t g / 2 + C_p |θ̇|))` (Eq. 4.33), `θ_i = 2.576 n / √2`,
 /// `m_t = m_r + m_b`, and `E_ini` the energy of the body above rest,
 /// `½ I_o θ̇² + m_r g (R cos(α - |θ|) - h) + m_b g b sin|θ|`, with
@@ -229,6 +230,17 @@ impl ZeroLengthImpactRocking {
         self.active.is_some()
     }
 
+    /// Whether the body was already approaching the impact at the previous converged step:
+    /// its velocity `omega_prev` then had the sign of the present one and exceeded `θ̇_min`.
+    /// Eq. 4.34 asks for a structure that approaches the impact faster than `θ̇_min`; on a
+    /// flexible body the base rotation rate also carries the body's vibration, which can
+    /// exceed `θ̇_min` towards `θ = 0` for a single step during small uplifts (fig5.15: 45
+    /// of 52 activations of the flexible wall without this test did not reach `θ = 0`). A
+    /// rigid body approaches an impact over many steps, so for it the test changes nothing.
+    fn approached(&self, omega_prev: f64) -> bool {
+        omega_prev * self.omega > 0.0 && omega_prev.abs() > self.p.thetadot_min
+    }
+
     fn state(&mut self) {
         let (m, k) = match &self.active {
             Some(imp) => imp.moment(self.theta),
@@ -274,7 +286,10 @@ impl Element for ZeroLengthImpactRocking {
         self.active = match self.active {
             Some(imp) if imp.releases(self.theta, self.omega) => None,
             Some(imp) => Some(imp),
-            None => self.p.activation(self.theta, self.omega),
+            None => self
+                .p
+                .activation(self.theta, self.omega)
+                .filter(|_| self.approached(self.committed.1)),
         };
         self.committed = (self.theta, self.omega, self.active);
         self.state();

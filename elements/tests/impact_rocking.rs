@@ -50,11 +50,14 @@ fn moment(e: &mut ZeroLengthImpactRocking, theta: f64) -> f64 {
     e.resisting_force()[2]
 }
 
-/// An element with an impact activated at `(theta, omega)`.
+/// An element with an impact activated at `(theta, omega)`, approached at `omega` over the
+/// previous step.
 fn activated(p: ImpactRockingParams, theta: f64, omega: f64) -> ZeroLengthImpactRocking {
     let mut e = element(p);
-    set(&mut e, theta, omega);
-    e.commit().unwrap();
+    for _ in 0..2 {
+        set(&mut e, theta, omega);
+        e.commit().unwrap();
+    }
     assert!(e.is_active(), "not activated at ({theta}, {omega})");
     e
 }
@@ -118,22 +121,50 @@ fn a_complete_impact_dissipates_e_ini_times_one_minus_r_squared() {
 #[test]
 fn activation_needs_approach_small_angle_and_speed() {
     let p = fig436();
-    // moving away from theta = 0
+    // moving away from theta = 0 (twice, so the previous step is no excuse)
     let mut e = element(p);
     set(&mut e, 1e-7, 0.5);
     e.commit().unwrap();
-    assert!(!e.is_active());
-    // approaching, but slower than thetadot_min
-    set(&mut e, 1e-7, -0.009);
+    set(&mut e, 1e-7, 0.5);
     e.commit().unwrap();
     assert!(!e.is_active());
-    // approaching fast but far from theta = 0 (theta_i ~ 1e-3 rad here)
-    set(&mut e, 0.05, -0.5);
-    e.commit().unwrap();
-    assert!(!e.is_active());
+    // approaching over two steps, but slower than thetadot_min
+    for _ in 0..2 {
+        set(&mut e, 1e-7, -0.009);
+        e.commit().unwrap();
+        assert!(!e.is_active());
+    }
+    // approaching fast over two steps but far from theta = 0 (theta_i ~ 1e-3 rad here)
+    for _ in 0..2 {
+        set(&mut e, 0.05, -0.5);
+        e.commit().unwrap();
+        assert!(!e.is_active());
+    }
     assert!(e.resisting_force().iter().all(|&f| f == 0.0));
-    // from the left side too
+    // approaching at the present step only (the previous one moved away): not yet
     set(&mut e, -1e-7, 0.5);
+    e.commit().unwrap();
+    assert!(!e.is_active());
+    // from the left side, approaching over two steps
+    set(&mut e, -0.5e-7, 0.5);
+    e.commit().unwrap();
+    assert!(e.is_active());
+}
+
+/// A single step of base rotation rate towards `θ = 0` (the vibration of a flexible body)
+/// does not activate: the previous converged rate must also exceed `θ̇_min` that way.
+#[test]
+fn a_one_step_velocity_spike_does_not_activate() {
+    let p = fig436();
+    let mut e = element(p);
+    // slower than thetadot_min at the previous step, then a spike
+    set(&mut e, 2e-7, -0.005);
+    e.commit().unwrap();
+    set(&mut e, 1e-7, -0.5);
+    e.commit().unwrap();
+    assert!(!e.is_active());
+    // the next step keeps approaching: activates
+    set(&mut e, 0.5e-7, -0.5);
     e.commit().unwrap();
     assert!(e.is_active());
 }

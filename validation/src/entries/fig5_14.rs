@@ -15,18 +15,19 @@
 //! force is `m g / 2 + C_p |θ̇_i|`, so it can only fall with the impact velocity. The full
 //! form adds a row with `θ̇_min = 0.1` rad/s (the text gives none; 0.01 is fig4.36's).
 //!
-//! Finding (fig5.15): before the element released an impact when the body turned back
-//! inside `θ_i`, the flexible wall reached only 0.073 α (20 activations, all on one pivot,
-//! mean half cycle 1.24 s): its base rotation rate (0.010-0.054 rad/s, the wall's
-//! deformation rotation 1-3e-3 rad against a rocking rotation of 2e-4-1.5e-3 rad) activated
-//! impacts at `|θ| < θ_i`, the moment of fixed sign reversed the motion before `θ = 0` and
-//! then held the wall on that side for up to 1.7 s (until `|θ| > 1.1 θ_i`). The element's `θ`
-//! is already the rocking rotation of the base relative to the ground (the spring's); with
-//! the turn-back release (the first phenomenon of Eq. 4.35) the flexible wall reaches 0.744 α
-//! (rigid 0.742 α; fig5.14 and fig4.36 unchanged). The period check still fails with
-//! `θ̇_min = 0.01`: mean half cycle 2.54 s flexible against 2.92 s rigid (52 activations
-//! against the rigid wall's 15); with `θ̇_min = 0.1` (the
-//! full form's sensitivity row) it is 3.26 s, longer than the rigid wall's as the text says.
+//! Finding (fig5.15): with the element's first form the flexible wall reached only 0.073 α
+//! (20 activations, all on one pivot, mean half cycle 1.24 s against 2.92 s rigid): its
+//! base rotation rate (0.010-0.054 rad/s; the wall's deformation rotation 1-3e-3 rad against
+//! a rocking rotation of 2e-4-1.5e-3 rad) activated impacts at `|θ| < θ_i`, the moment of
+//! fixed sign reversed the motion before `θ = 0` and held the wall on that side for up to
+//! 1.7 s (until `|θ| > 1.1 θ_i`). The element's `θ` already is the rocking rotation of the
+//! base relative to the ground (the spring's), not the wall's deformation. Two changes to
+//! the element, neither of which alters a rigid run (fig5.14, fig4.36 identical): release
+//! when the body turns back inside `θ_i` (the first phenomenon of Eq. 4.35; peak 0.744 α,
+//! but 52 activations of which 7 reach `θ = 0`, mean half cycle 2.54 s), and activation only
+//! when the approach faster than `θ̇_min` held at the previous step too (the base rate's
+//! one-step spikes): 20 activations, 7 reaching `θ = 0`, peak 0.727 α, mean half cycle
+//! 3.29 s (longer than rigid, as the text says), mean impact peak 0.85 of the rigid one's.
 
 use super::fig5_6::{inputs, onset_check, peak_check, row};
 use super::fig5_wall::{
