@@ -9,8 +9,10 @@
 //! wall bouncing on the support's vertical spring): at the other models' 5 ms the rigid wall
 //! on the support overturned after 24 s while the analytical block peaks at 0.85 α; the full
 //! form's time-step study reports 5 ms and 1 ms and checks the peak at 0.5 ms against 0.2 ms
-//! (within 2 %). The text's `V_s = 7000` m/s for the rigid structure (Section 4.3.4) is not
-//! used: its support is 49 times stiffer and would need `dt` below 0.08 ms. Flexible: there is no
+//! (within 2 %). The text's `V_s = 7000` m/s for the rigid structure (Section 4.3.2(4)) is
+//! not used: its support is 49 times stiffer (`T_v` = 7.7 ms) and the peak did not converge
+//! at any step we could afford (0.066 α at 5 ms, 0.070 α at 0.5 ms, overturning at 0.2 ms,
+//! 0.153 α at 0.071 ms = `T_v / 108`; 43 s a run). Flexible: there is no
 //! analytical solution; each model's onset of rocking and peak are reported beside the rigid
 //! block's, and the check is the text's claim (3) that the augmented DRB converges with both
 //! Newmark and HHT: HHT(0.67)'s peak within 15 % of Newmark γ = 1's. The text's claims (1)
