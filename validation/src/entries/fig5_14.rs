@@ -5,8 +5,9 @@
 //! rigid (`E_b = 30e7`, Fig. 5.14) against the analytical rigid block, and flexible (the
 //! fiber wall, Fig. 5.15) against the rigid one.
 //!
-//! Checks, rigid: the onset of rocking as the analytical block (0.05 s) and the peak within
-//! 15 % (the text: "match well"); the history's error up to the analytical peak is
+//! Checks, rigid: every impact activated acts through `θ = 0` (tabulated for every run as
+//! `impacts_through_theta_0`), the onset of rocking as the analytical block (0.05 s) and the
+//! peak within 15 % (the text: "match well"); the history's error up to the analytical peak is
 //! reported (38 % of the peak with `r = 0.9`: the element's point-mass `E_ini` and `r` below
 //! Housner's 0.95 dissipate more per impact than the block). Flexible
 //! (the text: "the rocking period becomes larger while the impact force becomes smaller"):
@@ -111,6 +112,40 @@ fn impact_peaks(forces: &[(f64, f64)]) -> Vec<f64> {
     out
 }
 
+/// How many impacts (runs of steps with a non-zero force on either pivot) act while `θ`
+/// passes through 0 (the real impacts), and how many there are.
+fn impacts_through_zero(h: &FeHistory) -> (usize, usize) {
+    let forces = impact_forces(h);
+    let (mut real, mut all) = (0, 0);
+    for side in [0, 1] {
+        let active: Vec<bool> = forces
+            .iter()
+            .map(|f| if side == 0 { f.0 } else { f.1 } > 0.0)
+            .collect();
+        let mut k = 0;
+        while k < active.len() {
+            if !active[k] {
+                k += 1;
+                continue;
+            }
+            let start = k;
+            while k < active.len() && active[k] {
+                k += 1;
+            }
+            // up to the step that released it
+            let end = k.min(active.len() - 1);
+            all += 1;
+            if h.theta[start..=end]
+                .iter()
+                .any(|x| x * h.theta[start] < 0.0)
+            {
+                real += 1;
+            }
+        }
+    }
+    (real, all)
+}
+
 /// Mean duration of the half cycles (between sign changes of `θ`) whose amplitude exceeds
 /// `amplitude`, and their count.
 fn mean_half_cycle(h: &FeHistory, amplitude: f64) -> (f64, usize) {
@@ -185,8 +220,10 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
     let amp = 0.01 * alpha;
     let (half_rigid, n_rigid) = mean_half_cycle(&h_rigid, amp);
     let f_rigid = peak_force(&h_rigid);
+    let real_rigid = impacts_through_zero(&h_rigid);
     let mut rows = vec![json!({"row": row(&rigid, &h_rigid, &c_rigid, alpha),
         "peak_impact_force_kip": {"right": f_rigid.0, "left": f_rigid.1}, "mean_impact_peak_kip": f_rigid.2, "impacts": f_rigid.3,
+        "impacts_through_theta_0": real_rigid.0,
         "mean_half_cycle_s": half_rigid, "half_cycles": n_rigid})];
     if flexible {
         let flex = Run::newmark(Model::Impact(R, CP, THETADOT_MIN), Wall::Flexible, GAMMA);
@@ -208,11 +245,20 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
         ));
         rows.push(json!({"row": row(&flex, &h, &c, alpha),
             "peak_impact_force_kip": {"right": f.0, "left": f.1}, "mean_impact_peak_kip": f.2, "impacts": f.3,
+            "impacts_through_theta_0": impacts_through_zero(&h).0,
             "mean_half_cycle_s": half, "half_cycles": n}));
         plot = fe_line(plot, "rigid", &h_rigid, alpha);
         plot = fe_line(plot, "flexible", &h, alpha);
         plot = force_line(plot, "flexible", &h);
     } else {
+        // a rigid body approaches every impact it activates and passes through it
+        checks.push(Check::abs(
+            "rigid: impacts whose force acts through theta = 0 / impacts activated",
+            real_rigid.0 as f64 / real_rigid.1.max(1) as f64,
+            1.0,
+            0.0,
+            "-",
+        ));
         onset_check(&mut checks, &rigid.label(), &c_rigid);
         peak_check(&mut checks, &rigid.label(), &c_rigid);
         plot = housner_line(plot, &an);
@@ -234,6 +280,7 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
             let f = peak_force(&h);
             rows.push(json!({"row": row(&r, &h, &c, alpha),
                 "peak_impact_force_kip": {"right": f.0, "left": f.1}, "mean_impact_peak_kip": f.2, "impacts": f.3,
+                "impacts_through_theta_0": impacts_through_zero(&h).0,
                 "mean_half_cycle_s": half, "half_cycles": n, "sensitivity": true}));
         }
     }
