@@ -81,9 +81,16 @@ impl ImpactPhase {
         (m, m * (-2.0 * theta / (self.n * self.n)))
     }
 
-    /// Whether the impact ends at `theta`: `|θ| > 1.1 θ_i` (Eq. 4.35).
-    pub fn releases(&self, theta: f64) -> bool {
-        theta.abs() > RELEASE * self.theta_i
+    /// Whether the impact ends at `(theta, omega)`: `|θ| > 1.1 θ_i` (Eq. 4.35), or the body
+    /// has turned back, `θ̇` against `θ̇_i` (`θ̇ θ̇_i < 0`). The second test is the first
+    /// phenomenon the text gives for Eq. 4.35 ("the system moves away from impact shortly
+    /// after the initiation of forces"): a rigid body dissipates only `E_ini (1 - r²)` and
+    /// passes `θ = 0` with the sign of `θ̇_i`, so for it the test never fires; a flexible body
+    /// whose base rotation rate reverses with the vibration of the body inside `θ_i` would
+    /// otherwise be pushed away from `θ = 0` by the moment of fixed sign, which then no longer
+    /// opposes the motion (it supplies energy instead of dissipating it).
+    pub fn releases(&self, theta: f64, omega: f64) -> bool {
+        theta.abs() > RELEASE * self.theta_i || omega * self.sign < 0.0
     }
 }
 
@@ -161,13 +168,16 @@ impl ImpactRockingParams {
 ///
 /// The activation and release conditions are checked on the converged state of each step
 /// (in [`Element::commit`]): an inactive element activates when `|θ| < θ_i`, the body moves
-/// towards `θ = 0` (`θ θ̇ < 0`, Eq. 4.34 for either side) and `|θ̇| > θ̇_min`, with
+/// towards `θ = 0` (`θ θ̇ < 0`, Eq. 4.34 for either side) and `|θ̇| > θ̇_min` at this and at
+/// the previous converged step (the approach persists over a step), with
 /// `n = E_ini (1 - r²) / (2 b √π (m_t g / 2 + C_p |θ̇|))` (Eq. 4.33), `θ_i = 2.576 n / √2`,
 /// `m_t = m_r + m_b`, and `E_ini` the energy of the body above rest,
 /// `½ I_o θ̇² + m_r g (R cos(α - |θ|) - h) + m_b g b sin|θ|`, with
 /// `I_o = m_r (b² + h²) + m_b b²` about the pivot, `R = √(b² + h²)`, `α = atan(b / h)`.
 /// The restitution factor is `r_er` when the right corner lands (`θ > 0` closing) and
-/// `r_el` when the left one does. It releases when `|θ| > 1.1 θ_i` (Eq. 4.35). Within a step
+/// `r_el` when the left one does. It releases when `|θ| > 1.1 θ_i` (Eq. 4.35) or when the
+/// body turns back before passing through the impact (`θ̇` against `θ̇_i`, see
+/// [`ImpactPhase::releases`]). Within a step
 /// the force is a smooth function of `θ` alone, so the tangent is exact.
 #[derive(Clone, Debug)]
 pub struct ZeroLengthImpactRocking {
@@ -220,6 +230,17 @@ impl ZeroLengthImpactRocking {
         self.active.is_some()
     }
 
+    /// Whether the body was already approaching the impact at the previous converged step:
+    /// its velocity `omega_prev` then had the sign of the present one and exceeded `θ̇_min`.
+    /// Eq. 4.34 asks for a structure that approaches the impact faster than `θ̇_min`; on a
+    /// flexible body the base rotation rate also carries the body's vibration, which can
+    /// exceed `θ̇_min` towards `θ = 0` for a single step during small uplifts (fig5.15: 45
+    /// of 52 activations of the flexible wall without this test did not reach `θ = 0`). A
+    /// rigid body approaches an impact over many steps, so for it the test changes nothing.
+    fn approached(&self, omega_prev: f64) -> bool {
+        omega_prev * self.omega > 0.0 && omega_prev.abs() > self.p.thetadot_min
+    }
+
     fn state(&mut self) {
         let (m, k) = match &self.active {
             Some(imp) => imp.moment(self.theta),
@@ -258,13 +279,17 @@ impl Element for ZeroLengthImpactRocking {
         k[(5, 2)] -= self.k;
     }
     fn initial_stiffness(&self, _k: MatMut<'_, f64>) {}
-    /// Accepts the step, then checks release (Eq. 4.35) and activation (Eq. 4.34) on the
+    /// Accepts the step, then checks release (Eq. 4.35, or a turn back) and activation
+    /// (Eq. 4.34) on the
     /// converged state; the force of the next trial follows the new status.
     fn commit(&mut self) -> Result<(), ElementError> {
         self.active = match self.active {
-            Some(imp) if imp.releases(self.theta) => None,
+            Some(imp) if imp.releases(self.theta, self.omega) => None,
             Some(imp) => Some(imp),
-            None => self.p.activation(self.theta, self.omega),
+            None => self
+                .p
+                .activation(self.theta, self.omega)
+                .filter(|_| self.approached(self.committed.1)),
         };
         self.committed = (self.theta, self.omega, self.active);
         self.state();
