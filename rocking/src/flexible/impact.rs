@@ -35,24 +35,36 @@ fn angular_momentum_numerator(c: &FlexibleColumn, u: f64) -> f64 {
     c.i_bc - 2.0 * c.m_b * c.b * c.b + c.m * (c.height * c.height + u * u - c.b * c.b)
 }
 
+/// The deck keeps its horizontal velocity and the system comes to full contact:
+/// `u'2 = H θ'1 + u'1`, `θ'2 = 0` (Eq. 4.25): the kinetic energy of the vertical velocity
+/// components is lost (Chopra & Yim 1985; Truniger et al. 2015).
+fn deck_keeps_velocity(c: &FlexibleColumn, w1: f64, v1: f64, e1: f64) -> ImpactOutcome {
+    let v2 = c.height * w1 + v1;
+    ImpactOutcome {
+        rocking_side: None,
+        theta_dot: 0.0,
+        u_dot: v2,
+        energy_before: e1,
+        energy_after: contact_kinetic_energy(c, v2),
+        vvel: true,
+    }
+}
+
 /// Full-contact outcome from momentum about the new pivot (Eq. 4.22), or the VVEL rule
 /// `u'2 = H θ'1 + u'1` (Eq. 4.25) when Eq. 4.22 would increase the kinetic energy.
 fn full_contact(c: &FlexibleColumn, w1: f64, u: f64, v1: f64, e1: f64) -> ImpactOutcome {
     let v2 = angular_momentum_numerator(c, u) / (c.m * c.height) * w1 + v1;
     let e2 = contact_kinetic_energy(c, v2);
-    let (v2, e2, vvel) = if e2 > e1 {
-        let v = c.height * w1 + v1;
-        (v, contact_kinetic_energy(c, v), true)
-    } else {
-        (v2, e2, false)
-    };
+    if e2 > e1 {
+        return deck_keeps_velocity(c, w1, v1, e1);
+    }
     ImpactOutcome {
         rocking_side: None,
         theta_dot: 0.0,
         u_dot: v2,
         energy_before: e1,
         energy_after: e2,
-        vvel,
+        vvel: false,
     }
 }
 
@@ -89,15 +101,38 @@ pub fn impact(
                 vvel: false,
             };
         }
-        let v2 = hh * w1 + v1;
-        return ImpactOutcome {
-            rocking_side: None,
-            theta_dot: 0.0,
-            u_dot: v2,
-            energy_before: e1,
-            energy_after: contact_kinetic_energy(c, v2),
-            vvel: true,
-        };
+        return deck_keeps_velocity(c, w1, v1, e1);
     }
     full_contact(c, w1, u, v1, e1)
+}
+
+/// The impact rule of a run: one of the dissertation's mechanisms, or the rule of Truniger
+/// et al. (2015) quoted in Section 4.2.2(3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum ImpactLaw {
+    /// [`impact`] with this mechanism (Eq. 4.21-4.27).
+    Mechanism(ImpactMechanism),
+    /// Full contact after every impact with the kinetic energy of the vertical velocity
+    /// components lost (Truniger et al. 2015): Eq. 4.25, `u'2 = H θ'1 + u'1`, at every
+    /// impact. The deck keeps its velocity's horizontal component, as it does when the
+    /// column is too flexible to carry an impulsive shear; Eq. 4.22 instead lowers it to
+    /// `(I_bc - 2 m_b b² + m (H² + u² - b²)) / (m H) θ'1 + u'1`.
+    VerticalEnergyLost,
+}
+
+/// The post-impact state by `law` (see [`impact`] for the arguments).
+pub fn impact_by(
+    c: &FlexibleColumn,
+    law: ImpactLaw,
+    s1: f64,
+    w1: f64,
+    u: f64,
+    v1: f64,
+) -> ImpactOutcome {
+    match law {
+        ImpactLaw::Mechanism(mechanism) => impact(c, mechanism, s1, w1, u, v1),
+        ImpactLaw::VerticalEnergyLost => {
+            deck_keeps_velocity(c, w1, v1, rocking_kinetic_energy(c, s1, w1, u, v1))
+        }
+    }
 }

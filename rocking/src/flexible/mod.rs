@@ -6,5 +6,8 @@ pub mod physics;
 mod solve;
 
 pub use column::FlexibleColumn;
-pub use impact::{impact, ImpactMechanism, ImpactOutcome};
-pub use solve::{rock_flexible, FlexibleImpact, FlexibleResponse};
+pub use impact::{impact, impact_by, ImpactLaw, ImpactMechanism, ImpactOutcome};
+pub use solve::{rock_flexible, rock_flexible_by, FlexibleImpact, FlexibleResponse};
+
+#[cfg(test)]
+mod impact_tests;

@@ -2,7 +2,7 @@
 //! (Eq. 4.17), uplift (Eq. 4.19), rocking (Eq. 4.15-4.16), impacts (Eq. 4.21-4.27).
 
 use super::column::FlexibleColumn;
-use super::impact::{impact, ImpactMechanism, ImpactOutcome};
+use super::impact::{impact, impact_by, ImpactLaw, ImpactMechanism, ImpactOutcome};
 use super::physics::{contact_accel, rocking_accel, uplift_margin};
 use crate::error::RockingError;
 use crate::ode::{integrate, Direction, EventAction, EventSystem};
@@ -56,7 +56,7 @@ enum Mode {
 
 struct System<'a> {
     col: &'a FlexibleColumn,
-    mech: ImpactMechanism,
+    law: ImpactLaw,
     ag: &'a dyn Excitation,
     opts: &'a RockingOptions,
     mode: Mode,
@@ -147,7 +147,7 @@ impl EventSystem<4> for System<'_> {
                     self.recent.pop_front();
                 }
                 let chatter = self.recent.len() >= self.opts.chatter_count.max(1);
-                let mut out = impact(self.col, self.mech, s, y[1], y[2], y[3]);
+                let mut out = impact_by(self.col, self.law, s, y[1], y[2], y[3]);
                 if out.rocking_side.is_some()
                     && (chatter || out.theta_dot.abs() < self.opts.rest_velocity)
                 {
@@ -183,10 +183,20 @@ pub fn rock_flexible(
     ag: &dyn Excitation,
     opts: &RockingOptions,
 ) -> Result<FlexibleResponse, RockingError> {
+    rock_flexible_by(col, ImpactLaw::Mechanism(mechanism), ag, opts)
+}
+
+/// [`rock_flexible`] with any [`ImpactLaw`], e.g. [`ImpactLaw::VerticalEnergyLost`].
+pub fn rock_flexible_by(
+    col: &FlexibleColumn,
+    law: ImpactLaw,
+    ag: &dyn Excitation,
+    opts: &RockingOptions,
+) -> Result<FlexibleResponse, RockingError> {
     let ode = opts.ode(MODEL)?;
     let mut sys = System {
         col,
-        mech: mechanism,
+        law,
         ag,
         opts,
         mode: Mode::Contact,
