@@ -1,7 +1,9 @@
 //! The pier builders (SM, DRB, augmented DRB of the Chen 2017 pier): gravity-stage closed
 //! forms and typed errors.
 
-use crate::fe::{FeError, HalfSpace, ImpactRockingColumn, PierModel, RockingPier};
+use crate::fe::{
+    FeError, HalfSpace, ImpactRockingColumn, PierModel, RockingPier, TransientOptions,
+};
 use seisfe_elements::ImpactRockingParams;
 use seisfe_motions::G;
 
@@ -83,5 +85,84 @@ fn bad_pier_and_zero_restitution_are_typed_errors() {
         });
         let e = col.build().unwrap_err();
         assert!(format!("{e}").contains("ZeroLengthImpactRocking"), "{e}");
+    }
+}
+
+/// Peaks `|θ|` of the successive rocking excursions (between sign changes of θ, ignoring
+/// `|θ| < eps`).
+fn excursion_peaks(theta: &[f64], eps: f64) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::new();
+    let mut sign = 0.0;
+    for &x in theta.iter().filter(|x| x.abs() >= eps) {
+        if x.signum() != sign {
+            out.push(0.0);
+            sign = x.signum();
+        }
+        if let Some(p) = out.last_mut() {
+            *p = p.max(x.abs());
+        }
+    }
+    out
+}
+
+/// Free rocking of the Chen pier after a Type-A pulse (0.7 g, 0.5 s): the DRB (dt 1.25e-4;
+/// the same within 0.015 α at 6.25e-5) follows the analytical model with the
+/// vertical-energy-lost impact law (Eq. 4.25: 0.296, 0.270, 0.226, 0.193 α) and not the
+/// dissertation's full-contact law (Eq. 4.22: 0.252, 0.164, 0.105, 0.063 α): with a flexible
+/// column and finite contact forces the deck keeps its horizontal velocity at impact.
+#[test]
+fn drb_free_rocking_follows_the_vertical_energy_lost_impact_law() {
+    use crate::flexible::{rock_flexible_by, FlexibleColumn, ImpactLaw, ImpactMechanism};
+    use crate::RockingOptions;
+    use seisfe_kernel::PathSeries;
+    use seisfe_motions::{pulses::TypeA, GroundMotion};
+    let (t_end, tp) = (3.7, 0.5);
+    let pulse = TypeA::new(0.7 * G, tp).unwrap();
+    let pier = RockingPier::chen2017();
+    let alpha = (pier.b / pier.height).atan();
+    let col = FlexibleColumn::new(
+        pier.m,
+        pier.m_b,
+        pier.m_b * pier.b * pier.b,
+        pier.height,
+        pier.b,
+        pier.wn(),
+        pier.xi,
+    )
+    .unwrap();
+    let mut ro = RockingOptions::new(t_end).with_breakpoints(&[tp]);
+    ro.output_dt = 1e-3;
+    let analytical = |law| {
+        let r = rock_flexible_by(&col, law, &pulse, &ro).unwrap();
+        let th: Vec<f64> = r.y.iter().map(|y| y[0]).collect();
+        excursion_peaks(&th, 1e-4 * alpha)
+    };
+    let full = analytical(ImpactLaw::Mechanism(ImpactMechanism::FullContact));
+    let vel = analytical(ImpactLaw::VerticalEnergyLost);
+    let gm = GroundMotion::from_excitation(&pulse, 0.001, 3701).unwrap();
+    let mut drb = pier.build(PierModel::Drb).unwrap();
+    let h = drb
+        .run(
+            Box::new(PathSeries::new(gm.dt(), gm.accelerations().to_vec(), 1.0).unwrap()),
+            &TransientOptions::new(1.25e-4, t_end),
+        )
+        .unwrap();
+    let fe = excursion_peaks(&h.theta, 1e-4 * alpha);
+    let over = |v: &[f64]| v.iter().map(|x| x / alpha).collect::<Vec<_>>();
+    eprintln!(
+        "excursion peaks / alpha: DRB {:?}\nEq. 4.25 {:?}\nEq. 4.22 {:?}",
+        over(&fe),
+        over(&vel),
+        over(&full)
+    );
+    assert!(fe.len() >= 5 && vel.len() >= 5 && full.len() >= 5);
+    // the first excursion (before any impact) is the same in all three
+    assert!((fe[0] / vel[0] - 1.0).abs() < 0.05 && vel[0] == full[0]);
+    for k in 2..5 {
+        assert!(
+            (fe[k] - vel[k]).abs() < 0.05 * alpha,
+            "{k}: {fe:?} vs {vel:?}"
+        );
+        assert!(fe[k] - full[k] > 0.05 * alpha, "{k}: {fe:?} vs {full:?}");
     }
 }
