@@ -16,12 +16,16 @@
 //! of the contact take the vertical part. With Eq. 4.25 at every impact the analytical peak
 //! is 0.72 α against Eq. 4.22's 0.53 α: the impact law alone moves the peak by 0.18 α. The
 //! FE peaks at dt = 1e-4 (SM 0.66 α; DRB 0.80 α and augmented DRB 0.82 α, above even the
-//! Eq. 4.25 peak) are not within the dissertation's 0.05 α of Eq. 4.22's. The DRB, Newmark
-//! average acceleration without numerical dissipation, is not converged in dt after the
-//! first impact (peak over the first 8 s: 0.58, 0.73, 0.68 α at dt = 5e-4, 2.5e-4, 1.25e-4;
-//! whole record 0.64 α at 2e-4, 0.80 α at 1e-4). Its peak drift converges from above towards
-//! the analytical 63.5 mm: 132, 95, 76 mm over the first 8 s at those three dt; 102 and
-//! 71 mm over the record at 2e-4 and 1e-4. The full run tabulates that dt study.
+//! Eq. 4.25 peak) are not within the dissertation's 0.05 α of Eq. 4.22's. In free rocking
+//! after a Type-A pulse (0.7 g, 0.5 s) the DRB converges in dt and follows Eq. 4.25, not
+//! Eq. 4.22 (excursion peaks 0.28, 0.23, 0.22, 0.20 α against 0.30, 0.27, 0.23, 0.19 and
+//! 0.25, 0.16, 0.11, 0.06; test `drb_free_rocking_follows_the_vertical_energy_lost_impact_law`).
+//! Under this record the DRB's rotation peak (Newmark average acceleration, near 0.8 α,
+//! where rocking is most sensitive) does not converge in dt: over the first 8 s 0.58, 0.73,
+//! 0.68, 0.82 α at dt = 5e-4, 2.5e-4, 1.25e-4, 6.25e-5 (Eq. 4.25: 0.72 α); whole record
+//! 0.64 α at 2e-4, 0.80 α at 1e-4. Its peak drift converges from above to the analytical
+//! 63.5 mm: 132, 95, 76, 64 mm over the first 8 s at those four dt; 102 and 71 mm over the
+//! record at 2e-4 and 1e-4. The full run tabulates that dt study.
 
 use super::eq4_10::err;
 use crate::registry::{Entry, RunOptions, ValidationError};
@@ -262,7 +266,7 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
     let mut tables = json!({"peaks": rows});
     if drift && !opts.quick {
         // the DRB's dt convergence over the first 8 s (Newmark average acceleration)
-        let study = [5e-4, 2.5e-4, 1.25e-4]
+        let study = [5e-4, 2.5e-4, 1.25e-4, 6.25e-5]
             .iter()
             .map(|&dt| {
                 let (th, u, _) = run_fe(&pier, PierModel::Drb, &gm, dt, 8.0)?;
