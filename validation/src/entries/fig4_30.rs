@@ -25,7 +25,12 @@
 //! 0.68, 0.82 α at dt = 5e-4, 2.5e-4, 1.25e-4, 6.25e-5 (Eq. 4.25: 0.72 α); whole record
 //! 0.64 α at 2e-4, 0.80 α at 1e-4. Its peak drift converges from above to the analytical
 //! 63.5 mm: 132, 95, 76, 64 mm over the first 8 s at those four dt; 102 and 71 mm over the
-//! record at 2e-4 and 1e-4. The full run tabulates that dt study.
+//! record at 2e-4 and 1e-4. The full run tabulates that dt study. With a stiff column
+//! (f = 20.5 Hz, the rigid Chen structure) the same free rocking shows the DRB dissipating
+//! less per impact than either law (peaks 0.33, 0.29, 0.26, 0.24 α at dt = 1.25e-4 against
+//! Eq. 4.25's 0.31, 0.27, 0.23, 0.20 and Eq. 4.22's 0.27, 0.20, 0.15, 0.11 α; kinetic energy
+//! ratios per impact 0.936 and 0.811, Housner's for these point masses 0.759), the DRB's
+//! known want of impact dissipation under Newmark average acceleration.
 
 use super::eq4_10::err;
 use crate::registry::{Entry, RunOptions, ValidationError};
