@@ -5,6 +5,7 @@ use super::column::{add_element, Column, ColumnBeams, ColumnModel, BASE, GROUND,
 use super::error::{count, positive, FeError};
 use super::gazetas::{add_support, HalfSpace, SLAB};
 use super::spring_model::SpringModel;
+use crate::flexible::FlexibleColumn;
 use crate::rigid::RigidBlock;
 use seisfe_elements::{ElasticSection2d, Orientation, ZeroLength, ZeroLengthSection};
 use seisfe_kernel::{Domain, NodeTag, Rayleigh, RayleighStiffness, UniaxialMaterial};
@@ -85,6 +86,20 @@ impl RockingPier {
     /// The column's circular frequency `w_n = 2 π f`.
     pub fn wn(&self) -> f64 {
         2.0 * std::f64::consts::PI * self.freq
+    }
+
+    /// The same pier as the analytical column-foundation of Section 4.2.2 (Eq. 4.11-4.20),
+    /// with the footing as a point mass on the base (`I_bc = m_b b²`), as in the FE models.
+    pub fn analytical(&self) -> Result<FlexibleColumn, FeError> {
+        Ok(FlexibleColumn::new(
+            self.m,
+            self.m_b,
+            self.m_b * self.b * self.b,
+            self.height,
+            self.b,
+            self.wn(),
+            self.xi,
+        )?)
     }
 
     fn section(&self) -> Result<ElasticSection2d, FeError> {

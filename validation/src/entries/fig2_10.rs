@@ -8,7 +8,7 @@
 //! yield drift) structure. Checks are the text's claims (Section 2.6.3).
 
 use super::table2_4::{
-    average, damper_scale, noniterative, noniterative_story, GENETIC_ROW, SMC_ROW,
+    average, damper_scale, noniterative, noniterative_story, DamperScale, GENETIC_ROW, SMC_ROW,
 };
 use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
 use crate::registry::{Entry, RunOptions, ValidationError};
@@ -139,6 +139,12 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let printed = |row: &[f64], factor: f64| -> Vec<f64> {
         row.iter().map(|c| c * 1000.0 / factor).collect()
     };
+    // a printed row simulated on that scale
+    let on_scale = |label: &str, row: &[f64]| -> Result<(DamperScale, Peaks), ValidationError> {
+        let scale = damper_scale(&motion)?;
+        let peaks = passive(label, &printed(row, scale.factor))?;
+        Ok((scale, peaks))
+    };
     let mut checks = Vec::new();
     let mut diagnostics = serde_json::Map::new();
     let mut shown: Vec<Peaks> = vec![unc];
@@ -175,11 +181,7 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 "-",
             ));
             // the same measure for the printed SMC design of Table 2.4 on our scale
-            let scale = damper_scale(&motion)?;
-            let row = passive(
-                "Table 2.4 SMC row / damper scale",
-                &printed(&SMC_ROW, scale.factor),
-            )?;
+            let (scale, row) = on_scale("Table 2.4 SMC row / damper scale", &SMC_ROW)?;
             diagnostics.insert(
                 "printed_smc_row_over_scale".into(),
                 json!({"damper_scale": scale.factor,
@@ -242,11 +244,7 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
             ));
             // the hybrid-genetic row on our damper scale (Table 2.3's passive case fits
             // 20 MN(s/m)^0.5 / scale), and the printed SMC row on the same scale
-            let scale = damper_scale(&motion)?;
-            let p_gen_s = passive(
-                "hybrid genetic / damper scale",
-                &printed(&GENETIC_ROW, scale.factor),
-            )?;
+            let (scale, p_gen_s) = on_scale("hybrid genetic / damper scale", &GENETIC_ROW)?;
             let p_row_s = passive(
                 "Table 2.4 SMC row / damper scale",
                 &printed(&SMC_ROW, scale.factor),
@@ -310,11 +308,7 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 0.8,
                 "-",
             ));
-            let scale = damper_scale(&motion)?;
-            let p_gen_s = passive(
-                "hybrid genetic / damper scale",
-                &printed(&GENETIC_ROW, scale.factor),
-            )?;
+            let (_, p_gen_s) = on_scale("hybrid genetic / damper scale", &GENETIC_ROW)?;
             checks.push(Check::at_most(
                 "active SMC largest drift ratio / hybrid genetic on the damper scale",
                 max(&smc.drift) / max(&p_gen_s.drift),

@@ -39,7 +39,7 @@ use seisfe::kernel::PathSeries;
 use seisfe::motions::{data::data_path, read_record};
 use seisfe::rocking::fe::{FeHistory, HalfSpace, PierModel, RockingPier, TransientOptions};
 use seisfe::rocking::flexible::{
-    rock_flexible, rock_flexible_by, FlexibleColumn, FlexibleResponse, ImpactLaw, ImpactMechanism,
+    rock_flexible, rock_flexible_by, FlexibleResponse, ImpactLaw, ImpactMechanism,
 };
 use seisfe::rocking::RockingOptions;
 use serde_json::json;
@@ -133,17 +133,7 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
     };
     let pier = RockingPier::chen2017();
     let alpha = (pier.b / pier.height).atan();
-    // analytical: the footing as a point mass on the base (I_bc = m_b b²)
-    let col = FlexibleColumn::new(
-        pier.m,
-        pier.m_b,
-        pier.m_b * pier.b * pier.b,
-        pier.height,
-        pier.b,
-        pier.wn(),
-        pier.xi,
-    )
-    .map_err(err)?;
+    let col = pier.analytical().map_err(err)?;
     let mut ro = RockingOptions::new(t_end).with_record_breakpoints(&gm);
     ro.output_dt = 1e-3;
     let an = rock_flexible(&col, ImpactMechanism::FullContact, &gm, &ro).map_err(err)?;

@@ -112,7 +112,7 @@ fn excursion_peaks(theta: &[f64], eps: f64) -> Vec<f64> {
 /// column and finite contact forces the deck keeps its horizontal velocity at impact.
 #[test]
 fn drb_free_rocking_follows_the_vertical_energy_lost_impact_law() {
-    use crate::flexible::{rock_flexible_by, FlexibleColumn, ImpactLaw, ImpactMechanism};
+    use crate::flexible::{rock_flexible_by, ImpactLaw, ImpactMechanism};
     use crate::RockingOptions;
     use seisfe_kernel::PathSeries;
     use seisfe_motions::{pulses::TypeA, GroundMotion};
@@ -120,16 +120,7 @@ fn drb_free_rocking_follows_the_vertical_energy_lost_impact_law() {
     let pulse = TypeA::new(0.7 * G, tp).unwrap();
     let pier = RockingPier::chen2017();
     let alpha = (pier.b / pier.height).atan();
-    let col = FlexibleColumn::new(
-        pier.m,
-        pier.m_b,
-        pier.m_b * pier.b * pier.b,
-        pier.height,
-        pier.b,
-        pier.wn(),
-        pier.xi,
-    )
-    .unwrap();
+    let col = pier.analytical().unwrap();
     let mut ro = RockingOptions::new(t_end).with_breakpoints(&[tp]);
     ro.output_dt = 1e-3;
     let analytical = |law| {
