@@ -146,23 +146,15 @@ pub fn controller(
     active: Active,
     device_form: bool,
 ) -> Result<Box<dyn Controller>, ValidationError> {
-    let q = Mat::<f64>::identity(ss.n_states(), ss.n_states());
     Ok(match active {
         Active::Lqr => {
+            let q = Mat::<f64>::identity(ss.n_states(), ss.n_states());
             let r =
                 faer::Scale(LQR_R_SCALE) * Mat::<f64>::identity(ss.n_controls(), ss.n_controls());
             let design = LqrDesign::new(ss, q.as_ref(), r.as_ref()).map_err(other)?;
             Box::new(LqrController::new(ss, &design).map_err(other)?)
         }
-        Active::Smc => {
-            let surface = SlidingSurface::new(ss.a(), ss.b(), q.as_ref()).map_err(other)?;
-            let params = SmcParameters::uniform(ss.n_controls(), 0.9, 1e6, 8500.0);
-            Box::new(if device_form {
-                SmcController::with_devices(ss, &surface, params).map_err(other)?
-            } else {
-                SmcController::new(ss, &surface, params).map_err(other)?
-            })
-        }
+        Active::Smc => Box::new(smc(ss, 0.9, 1e6, 8500.0, device_form)?),
     })
 }
 
@@ -185,17 +177,36 @@ pub fn run_fe(
             .collect(),
         None => vec![None; 8],
     };
-    let mut d = shear_building_per_story(&[MASS; 8], &stories.k, &stories.dy, B, &dmp)?;
-    d.add_pattern(uniform_excitation(1, 0, motion, 1.0)?)?;
-    let mut probe = None;
-    let integrator: Box<dyn seisfe::kernel::Integrator> = match active {
+    let active = match active {
         Some(a) => {
             let (_, ss) = state_space()?;
-            let ctl = controller(&ss, a, true)?;
             let form = match a {
                 Active::Lqr => ControlForm::Folded,
                 Active::Smc => ControlForm::Predictor,
             };
+            Some((controller(&ss, a, true)?, form))
+        }
+        None => None,
+    };
+    run_fe_with(motion, dt, steps, stories, active, &dmp)
+}
+
+/// [`run_fe`] with any controller `ctl` acting in the form given (designed on
+/// [`state_space`]), and per-story dampers `dmp` (`None`: no damper in that story).
+pub fn run_fe_with(
+    motion: &GroundMotion,
+    dt: f64,
+    steps: usize,
+    stories: &Stories,
+    active: Option<(Box<dyn Controller>, ControlForm)>,
+    dmp: &[Option<StoryDampers>],
+) -> Result<History, ValidationError> {
+    let mut d = shear_building_per_story(&[MASS; 8], &stories.k, &stories.dy, B, dmp)?;
+    d.add_pattern(uniform_excitation(1, 0, motion, 1.0)?)?;
+    let mut probe = None;
+    let integrator: Box<dyn seisfe::kernel::Integrator> = match active {
+        Some((ctl, form)) => {
+            let (_, ss) = state_space()?;
             let dofs: Vec<(NodeTag, usize)> = (1..=8).map(|i| (NodeTag(i), 0)).collect();
             let ground = Box::new(ground_acceleration_series(motion, 1.0)?);
             let integ =
@@ -287,4 +298,85 @@ pub fn run_linear(
         h.damper_force.push(vec![0.0; 8]);
     }
     Ok(h)
+}
+
+/// The SMC of Section 2.5.3 (`Q = I`, Eq. 2.39) on `ss` with the given `alpha*`, `delta`
+/// and per-actuator `u_max`; `device_form` selects Eq. 2.40 instead of Eq. 2.35.
+pub fn smc(
+    ss: &StateSpace,
+    alpha: f64,
+    delta: f64,
+    u_max: f64,
+    device_form: bool,
+) -> Result<SmcController, ValidationError> {
+    let q = Mat::<f64>::identity(ss.n_states(), ss.n_states());
+    let surface = SlidingSurface::new(ss.a(), ss.b(), q.as_ref()).map_err(other)?;
+    let params = SmcParameters::uniform(ss.n_controls(), alpha, delta, u_max);
+    if device_form {
+        SmcController::with_devices(ss, &surface, params).map_err(other)
+    } else {
+        SmcController::new(ss, &surface, params).map_err(other)
+    }
+}
+
+/// A reading of Eq. 2.39 that bounds the Euclidean norm of the control vector instead of
+/// each actuator: the unsaturated law `alpha* G - delta lambda` scaled by
+/// `min(1, u_max / |u|)` (kept for the sensitivity study of table2.3).
+#[derive(Debug)]
+pub struct NormSaturated {
+    /// The unsaturated controller (`u_max` infinite).
+    pub inner: SmcController,
+    /// Bound on `|U|` (kN).
+    pub u_max: f64,
+}
+
+impl Controller for NormSaturated {
+    fn name(&self) -> &'static str {
+        "SMC, norm-saturated"
+    }
+    fn n_dof(&self) -> usize {
+        self.inner.n_dof()
+    }
+    fn n_controls(&self) -> usize {
+        self.inner.n_controls()
+    }
+    fn location(&self) -> faer::MatRef<'_, f64> {
+        self.inner.location()
+    }
+    fn control(
+        &mut self,
+        m: &seisfe_control::Measurement<'_>,
+        u: &mut [f64],
+    ) -> Result<(), seisfe_control::ControlError> {
+        self.inner.control(m, u)?;
+        let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm > self.u_max {
+            u.iter_mut().for_each(|x| *x *= self.u_max / norm);
+        }
+        Ok(())
+    }
+}
+
+/// Floor total accelerations of `h` as they would read with the control force of the
+/// previous step `U_n` instead of `U_{n+1}` (the accelerations minus
+/// `M^-1 H (U_{n+1} - U_n)`), for a recorder that lags the controller by one step.
+pub fn accel_with_lagged_control(h: &History, ss: &StateSpace) -> Vec<Vec<f64>> {
+    let loc = ss.location();
+    let mut prev = vec![0.0; loc.ncols()];
+    h.acc
+        .iter()
+        .zip(&h.control)
+        .map(|(a, u)| {
+            let row = a
+                .iter()
+                .enumerate()
+                .map(|(i, &ai)| {
+                    let f: f64 = (0..u.len()).map(|k| loc[(i, k)] * (u[k] - prev[k])).sum();
+                    ai - f / MASS
+                })
+                .collect();
+            prev.clone_from(u);
+            row
+        })
+        .collect()
 }

@@ -20,6 +20,8 @@ const LQR_DRIFT: [f64; 8] = [2.53, 2.03, 1.86, 1.77, 1.70, 1.65, 1.51, 1.08];
 const SMC_DRIFT: [f64; 8] = [0.94, 0.95, 1.24, 0.95, 0.90, 0.83, 0.69, 0.42];
 const LQR_ACC: [f64; 8] = [3.56, 3.63, 3.87, 4.11, 4.36, 3.97, 3.84, 4.80];
 const SMC_ACC: [f64; 8] = [3.83, 3.93, 3.10, 3.25, 3.27, 3.25, 3.25, 3.25];
+/// `alpha_i^*` of Section 2.5.3.
+const SMC_ALPHA: f64 = 0.9;
 /// Table 2.3 columns (2), (3), (6), (7) as printed.
 const UNCONTROLLED_DRIFT: [f64; 8] = [4.77, 3.66, 3.17, 2.08, 2.41, 4.14, 3.46, 1.80];
 pub(super) const PASSIVE_DRIFT: [f64; 8] = [2.33, 2.11, 2.08, 1.87, 1.68, 1.46, 1.11, 0.55];
@@ -177,7 +179,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     tables.insert("uncontrolled_newmark".into(), json!({"drift_cm": unc.drift_cm, "total_acc": unc.acc,
         "dissertation_col2": UNCONTROLLED_DRIFT, "dissertation_col6": UNCONTROLLED_ACC, "iterations_mean": unc.iterations_mean}));
 
-    active_columns(&mut checks, &mut tables, &unc, dt)?;
+    active_columns(&mut checks, &mut tables, &unc, dt, opts.quick)?;
 
     if !opts.quick {
         let c5 = StoryDampers {
@@ -313,11 +315,13 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
 
 /// Columns (4), (5), (8), (9): LQR (gains folded into the alpha-OS effective mass, Eq. 2.34)
 /// and SMC (device form Eq. 2.40 at the predictor, Section 2.5.2) on the nonlinear FE model.
+/// Without `quick`, also the SMC's sensitivity to the conventions the text leaves open.
 fn active_columns(
     checks: &mut Vec<Check>,
     tables: &mut serde_json::Map<String, serde_json::Value>,
     unc: &Peaks,
     dt: f64,
+    quick: bool,
 ) -> Result<(), ValidationError> {
     use crate::cases::shear8_control::{peaks, record, run_fe, Active, Stories};
     let motion = record()?;
@@ -342,6 +346,21 @@ fn active_columns(
             checks.push(Check::at_most(name, a, u, "m/s^2"));
         }
         if active == Active::Smc {
+            // Eq. 2.39 unsaturated with full actuation (S = x + x', Appendix A.1) gives
+            // exactly a_tot = alpha* a_g - alpha* x' - (1 - alpha*) M^-1 F_s - delta M^-1 H
+            // H^T M^-1 S: where the state is small (floors 4-8) the peak total acceleration
+            // is alpha* PGA, independent of the structure
+            let plateau = SMC_ALPHA * motion.to_si().pga();
+            for (s, &a) in acc.iter().enumerate().skip(3) {
+                let name = format!("SMC total accel floor {} vs alpha* PGA", s + 1);
+                checks.push(Check::rel(name, a, plateau, 0.02, "m/s^2"));
+            }
+            tables.insert(
+                "smc_plateau".into(),
+                json!({"alpha_star_pga": plateau,
+                       "pga_implied_by_col9_floors_4_8": SMC_ACC[7] / SMC_ALPHA,
+                       "record_pga": motion.to_si().pga()}),
+            );
             // SMC does not depend on the weight scale (full actuation: S = x + x'), so the
             // dissertation's columns (5), (9) are reproduced without substitution
             for (s, (&d, &r)) in drift.iter().zip(&SMC_DRIFT).enumerate() {
@@ -360,10 +379,116 @@ fn active_columns(
         );
         out.push((drift, acc));
     }
+    if !quick {
+        tables.insert(
+            "smc_sensitivity".into(),
+            smc_sensitivity(&motion, dt, steps)?,
+        );
+    }
     let (lqr, smc) = (&out[0], &out[1]);
     for (s, (&m, &l)) in smc.0.iter().zip(&lqr.0).enumerate() {
         let name = format!("SMC drift story {} below LQR", s + 1);
         checks.push(Check::at_most(name, m, l, "cm"));
     }
     Ok(())
+}
+
+/// Peak floor accelerations, drifts and control forces of the SMC on the FE model under each
+/// reading of the conventions Section 2.5.3 leaves open (the baseline is the one of
+/// columns (5), (9) above).
+fn smc_sensitivity(
+    motion: &seisfe::motions::GroundMotion,
+    dt: f64,
+    steps: usize,
+) -> Result<serde_json::Value, ValidationError> {
+    use crate::cases::shear8_control::{
+        accel_with_lagged_control, peaks, run_fe_with, smc, state_space, NormSaturated, Stories,
+    };
+    use seisfe_control::{ControlForm, Controller};
+    let (_, ss) = state_space()?;
+    let none = vec![None; 8];
+    let mut rows = serde_json::Map::new();
+    let variants: Vec<(&str, Box<dyn Controller>, f64)> = vec![
+        (
+            "baseline: device form, per-actuator u_max, delta 1e6 kN t/m",
+            Box::new(smc(&ss, 0.9, 1e6, 8500.0, true)?),
+            dt,
+        ),
+        (
+            "baseline at dt/10",
+            Box::new(smc(&ss, 0.9, 1e6, 8500.0, true)?),
+            dt / 10.0,
+        ),
+        (
+            "delta 1e3 (1e6 with mass in kg)",
+            Box::new(smc(&ss, 0.9, 1e3, 8500.0, true)?),
+            dt,
+        ),
+        ("delta 0", Box::new(smc(&ss, 0.9, 0.0, 8500.0, true)?), dt),
+        ("delta 1e7", Box::new(smc(&ss, 0.9, 1e7, 8500.0, true)?), dt),
+        (
+            "alpha* 1.0",
+            Box::new(smc(&ss, 1.0, 1e6, 8500.0, true)?),
+            dt,
+        ),
+        (
+            "alpha* 0.8",
+            Box::new(smc(&ss, 0.8, 1e6, 8500.0, true)?),
+            dt,
+        ),
+        (
+            "no saturation",
+            Box::new(smc(&ss, 0.9, 1e6, f64::INFINITY, true)?),
+            dt,
+        ),
+        (
+            "u_max 8500 kN on the vector norm",
+            Box::new(NormSaturated {
+                inner: smc(&ss, 0.9, 1e6, f64::INFINITY, true)?,
+                u_max: 8500.0,
+            }),
+            dt,
+        ),
+        (
+            "elastic form Eq. 2.35 (no measured restoring force)",
+            Box::new(smc(&ss, 0.9, 1e6, 8500.0, false)?),
+            dt,
+        ),
+    ];
+    // the record scaled to the PGA that column (9)'s plateau implies (a diagnostic, not
+    // a substitute: the table keeps the record as stored)
+    let implied = motion.scaled(SMC_ACC[7] / SMC_ALPHA / motion.to_si().pga())?;
+    let mut runs: Vec<(
+        &str,
+        Box<dyn Controller>,
+        f64,
+        &seisfe::motions::GroundMotion,
+    )> = variants
+        .into_iter()
+        .map(|(n, c, st)| (n, c, st, motion))
+        .collect();
+    runs.push((
+        "baseline, record scaled to PGA 3.61 m/s^2 (col. 9 plateau / alpha*)",
+        Box::new(smc(&ss, SMC_ALPHA, 1e6, 8500.0, true)?),
+        dt,
+        &implied,
+    ));
+    for (name, ctl, step, motion) in runs {
+        let n = (steps as f64 * dt / step).round() as usize;
+        let h = run_fe_with(
+            motion,
+            step,
+            n,
+            &Stories::nominal(),
+            Some((ctl, ControlForm::Predictor)),
+            &none,
+        )?;
+        let drift: Vec<f64> = peaks(&h.drift).iter().map(|d| d * 100.0).collect();
+        let mut row = json!({"drift_cm": drift, "total_acc": peaks(&h.acc), "peak_control_kN": peaks(&h.control)});
+        if step == dt {
+            row["total_acc_recorded_with_U_n"] = json!(peaks(&accel_with_lagged_control(&h, &ss)));
+        }
+        rows.insert(name.into(), row);
+    }
+    Ok(serde_json::Value::Object(rows))
 }
