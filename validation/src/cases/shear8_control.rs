@@ -184,33 +184,34 @@ pub fn run_fe(
                 Active::Lqr => ControlForm::Folded,
                 Active::Smc => ControlForm::Predictor,
             };
-            Some((controller(&ss, a, true)?, form))
+            Some((controller(&ss, a, true)?, form, 0.0))
         }
         None => None,
     };
     run_fe_with(motion, dt, steps, stories, active, &dmp)
 }
 
-/// [`run_fe`] with any controller `ctl` acting in the form given (designed on
-/// [`state_space`]), and per-story dampers `dmp` (`None`: no damper in that story).
+/// [`run_fe`] with any controller acting in the form given (designed on [`state_space`])
+/// inside the alpha-OS with the `alpha` given, and per-story dampers `dmp` (`None`: no
+/// damper in that story).
 pub fn run_fe_with(
     motion: &GroundMotion,
     dt: f64,
     steps: usize,
     stories: &Stories,
-    active: Option<(Box<dyn Controller>, ControlForm)>,
+    active: Option<(Box<dyn Controller>, ControlForm, f64)>,
     dmp: &[Option<StoryDampers>],
 ) -> Result<History, ValidationError> {
     let mut d = shear_building_per_story(&[MASS; 8], &stories.k, &stories.dy, B, dmp)?;
     d.add_pattern(uniform_excitation(1, 0, motion, 1.0)?)?;
     let mut probe = None;
     let integrator: Box<dyn seisfe::kernel::Integrator> = match active {
-        Some((ctl, form)) => {
+        Some((ctl, form, alpha)) => {
             let (_, ss) = state_space()?;
             let dofs: Vec<(NodeTag, usize)> = (1..=8).map(|i| (NodeTag(i), 0)).collect();
             let ground = Box::new(ground_acceleration_series(motion, 1.0)?);
-            let integ =
-                ControlledAlphaOs::new(0.0, ctl, form, &dofs, &ss, Some(ground)).map_err(other)?;
+            let integ = ControlledAlphaOs::new(alpha, ctl, form, &dofs, &ss, Some(ground))
+                .map_err(other)?;
             probe = Some(integ.probe());
             Box::new(integ)
         }

@@ -406,83 +406,120 @@ fn smc_sensitivity(
     };
     use seisfe_control::{ControlForm, Controller};
     let (_, ss) = state_space()?;
-    let none = vec![None; 8];
-    let mut rows = serde_json::Map::new();
-    let variants: Vec<(&str, Box<dyn Controller>, f64)> = vec![
+    let base = || smc(&ss, SMC_ALPHA, 1e6, 8500.0, true);
+    // the record scaled to the PGA that column (9)'s plateau implies (a diagnostic, not
+    // a substitute: the table keeps the record as stored)
+    let implied = motion.scaled(SMC_ACC[7] / SMC_ALPHA / motion.to_si().pga())?;
+    // (name, controller, time step, record, alpha of the alpha-OS)
+    type Variant<'a> = (
+        &'a str,
+        Box<dyn Controller>,
+        f64,
+        &'a seisfe::motions::GroundMotion,
+        f64,
+    );
+    let variants: Vec<Variant> = vec![
         (
             "baseline: device form, per-actuator u_max, delta 1e6 kN t/m",
-            Box::new(smc(&ss, 0.9, 1e6, 8500.0, true)?),
+            Box::new(base()?),
             dt,
+            motion,
+            0.0,
         ),
         (
             "baseline at dt/10",
-            Box::new(smc(&ss, 0.9, 1e6, 8500.0, true)?),
+            Box::new(base()?),
             dt / 10.0,
+            motion,
+            0.0,
+        ),
+        (
+            "baseline, alpha-OS alpha = -0.05",
+            Box::new(base()?),
+            dt,
+            motion,
+            -0.05,
+        ),
+        (
+            "baseline, alpha-OS alpha = -1/3",
+            Box::new(base()?),
+            dt,
+            motion,
+            -1.0 / 3.0,
         ),
         (
             "delta 1e3 (1e6 with mass in kg)",
-            Box::new(smc(&ss, 0.9, 1e3, 8500.0, true)?),
+            Box::new(smc(&ss, SMC_ALPHA, 1e3, 8500.0, true)?),
             dt,
+            motion,
+            0.0,
         ),
-        ("delta 0", Box::new(smc(&ss, 0.9, 0.0, 8500.0, true)?), dt),
-        ("delta 1e7", Box::new(smc(&ss, 0.9, 1e7, 8500.0, true)?), dt),
+        (
+            "delta 0",
+            Box::new(smc(&ss, SMC_ALPHA, 0.0, 8500.0, true)?),
+            dt,
+            motion,
+            0.0,
+        ),
+        (
+            "delta 1e7",
+            Box::new(smc(&ss, SMC_ALPHA, 1e7, 8500.0, true)?),
+            dt,
+            motion,
+            0.0,
+        ),
         (
             "alpha* 1.0",
             Box::new(smc(&ss, 1.0, 1e6, 8500.0, true)?),
             dt,
+            motion,
+            0.0,
         ),
         (
             "alpha* 0.8",
             Box::new(smc(&ss, 0.8, 1e6, 8500.0, true)?),
             dt,
+            motion,
+            0.0,
         ),
         (
             "no saturation",
-            Box::new(smc(&ss, 0.9, 1e6, f64::INFINITY, true)?),
+            Box::new(smc(&ss, SMC_ALPHA, 1e6, f64::INFINITY, true)?),
             dt,
+            motion,
+            0.0,
         ),
         (
             "u_max 8500 kN on the vector norm",
             Box::new(NormSaturated {
-                inner: smc(&ss, 0.9, 1e6, f64::INFINITY, true)?,
+                inner: smc(&ss, SMC_ALPHA, 1e6, f64::INFINITY, true)?,
                 u_max: 8500.0,
             }),
             dt,
+            motion,
+            0.0,
         ),
         (
             "elastic form Eq. 2.35 (no measured restoring force)",
-            Box::new(smc(&ss, 0.9, 1e6, 8500.0, false)?),
+            Box::new(smc(&ss, SMC_ALPHA, 1e6, 8500.0, false)?),
             dt,
+            motion,
+            0.0,
+        ),
+        (
+            "baseline, record scaled to PGA 3.61 m/s^2 (col. 9 plateau / alpha*)",
+            Box::new(base()?),
+            dt,
+            &implied,
+            0.0,
         ),
     ];
-    // the record scaled to the PGA that column (9)'s plateau implies (a diagnostic, not
-    // a substitute: the table keeps the record as stored)
-    let implied = motion.scaled(SMC_ACC[7] / SMC_ALPHA / motion.to_si().pga())?;
-    let mut runs: Vec<(
-        &str,
-        Box<dyn Controller>,
-        f64,
-        &seisfe::motions::GroundMotion,
-    )> = variants
-        .into_iter()
-        .map(|(n, c, st)| (n, c, st, motion))
-        .collect();
-    runs.push((
-        "baseline, record scaled to PGA 3.61 m/s^2 (col. 9 plateau / alpha*)",
-        Box::new(smc(&ss, SMC_ALPHA, 1e6, 8500.0, true)?),
-        dt,
-        &implied,
-    ));
-    for (name, ctl, step, motion) in runs {
+    let none = vec![None; 8];
+    let mut rows = serde_json::Map::new();
+    for (name, ctl, step, motion, alpha_os) in variants {
         let n = (steps as f64 * dt / step).round() as usize;
-        let h = run_fe_with(
-            motion,
-            step,
-            n,
-            &Stories::nominal(),
-            Some((ctl, ControlForm::Predictor)),
-            &none,
-        )?;
+        let active = Some((ctl, ControlForm::Predictor, alpha_os));
+        let h = run_fe_with(motion, step, n, &Stories::nominal(), active, &none)?;
         let drift: Vec<f64> = peaks(&h.drift).iter().map(|d| d * 100.0).collect();
         let mut row = json!({"drift_cm": drift, "total_acc": peaks(&h.acc), "peak_control_kN": peaks(&h.control)});
         if step == dt {
