@@ -259,6 +259,27 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
         );
     }
     let mut tables = json!({"peaks": rows});
+    if !opts.quick {
+        // how sensitive the analytical peak is to the (unstated) record scale: a check of the
+        // FE models "within 0.05 alpha" has to be read against this spread
+        let mut sensitivity = Vec::new();
+        for record_scale in [0.45, 0.5, 0.55] {
+            let gm_s = gm.scaled(record_scale / SCALE)?;
+            for (law_name, law) in [
+                (
+                    "Eq. 4.22",
+                    ImpactLaw::Mechanism(ImpactMechanism::FullContact),
+                ),
+                ("Eq. 4.25", ImpactLaw::VerticalEnergyLost),
+            ] {
+                let r = rock_flexible_by(&col, law, &gm_s, &ro).map_err(err)?;
+                sensitivity.push(json!({"record_scale": record_scale, "impact_law": law_name,
+                    "peak_theta_over_alpha": r.peak_over_alpha(),
+                    "peak_drift_mm": 1e3 * peak(r.y.iter().map(|y| y[2]))}));
+            }
+        }
+        tables["analytical_record_scale_sensitivity"] = json!(sensitivity);
+    }
     if drift && !opts.quick {
         // the DRB's dt convergence over the first 8 s (Newmark average acceleration)
         let study = [5e-4, 2.5e-4, 1.25e-4, 6.25e-5]
