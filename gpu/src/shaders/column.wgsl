@@ -3,9 +3,9 @@
 // system. It mirrors src/column/scheme.rs and the rocking crate's flexible::physics and
 // flexible::impact statement by statement (same operations, same order), so that in f64
 // the two backends differ only by the rounding of sin and cos. Prepended by the host:
-// `alias real = f64;` (or f32), the trig functions rsin, rcos, and steps.wgsl.
+// `alias real = f64;` (or f32), the trig functions rsin, rcos, bindings.wgsl and steps.wgsl.
 
-// Buffers (bound in steps.wgsl):
+// Buffers (bound in bindings.wgsl):
 // globals: dt, h, rest_velocity
 // sys_real: 12 per system: m, m_b, I_bc, H, b, wn, xi, g, overturn, scale, mechanism, 0
 // sys_u32: 1 per system: motion

@@ -1,7 +1,7 @@
 // The fixed-step rocking scheme of seisfe_gpu::Ensemble, one invocation per system.
 // It mirrors src/scheme.rs statement by statement (same operations, same order), so that
 // in f64 the two backends differ only by the rounding of sin and cos. Prepended by the
-// host: `alias real = f64;` (or f32) and the trig functions rsin, rcos.
+// host: `alias real = f64;` (or f32), the trig functions rsin, rcos, and bindings.wgsl.
 
 struct Params {
     n: u32,          // number of systems
@@ -20,20 +20,14 @@ struct Params {
 
 const NO_HISTORY: u32 = 0xffffffffu;
 
-@group(0) @binding(0) var<uniform> P: Params;
-// dt, h, g, rest_velocity
-@group(0) @binding(1) var<storage, read> globals: array<real>;
-// 8 per system: p, alpha, r, uplift, overturn, 0, 0, 0
-@group(0) @binding(2) var<storage, read> sys_real: array<real>;
-// 2 per system: motion, history slot
-@group(0) @binding(3) var<storage, read> sys_u32: array<u32>;
-// 2 per motion: offset, length
-@group(0) @binding(4) var<storage, read> motion_index: array<u32>;
-@group(0) @binding(5) var<storage, read> accel: array<real>;
-// 8 per system: theta, omega, side, peak, peak_time, overturn_time, 0, 0
-@group(0) @binding(6) var<storage, read_write> state: array<real>;
-// 2 per system: impacts, overturned
-@group(0) @binding(7) var<storage, read_write> counts: array<u32>;
+// Buffers 0-7 (bound in bindings.wgsl):
+//   globals:      dt, h, g, rest_velocity
+//   sys_real:     8 per system: p, alpha, r, uplift, overturn, 0, 0, 0
+//   sys_u32:      2 per system: motion, history slot
+//   motion_index: 2 per motion: offset, length
+//   state:        8 per system: theta, omega, side, peak, peak_time, overturn_time, 0, 0
+//   counts:       2 per system: impacts, overturned
+
 // 2 per sample: theta, omega
 @group(0) @binding(8) var<storage, read_write> hist: array<real>;
 

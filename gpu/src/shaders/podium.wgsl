@@ -4,7 +4,7 @@
 // order; the podium's constants alpha, sin alpha, cos alpha, p^2, R come from the host,
 // computed by the rocking crate's functions), so that in f64 the two backends differ only
 // by the rounding of sin, cos and atan2. Prepended by the host: `alias real = f64;`, the
-// trig functions rsin, rcos, and steps.wgsl.
+// trig functions rsin, rcos, bindings.wgsl and steps.wgsl.
 
 const NO_MOTION: u32 = 0xffffffffu;
 const MAX_PIECES: u32 = 20000u;
@@ -14,7 +14,7 @@ const REST: u32 = 0u;
 const NEAR: u32 = 1u;
 const ROCK: u32 = 2u;
 
-// Buffers (bound in steps.wgsl; P.n is the number of podiums):
+// Buffers (bound in bindings.wgsl; P.n is the number of podiums):
 // globals: dt, h, rest_velocity
 // sys_real: 16 per podium: gamma, g, alpha, sin alpha, cos alpha, p^2, R, band, omega
 // floor, ratio, threshold, overturn, scale, 0, 0, 0

@@ -1,6 +1,6 @@
 //! WGSL sources, assembled for a precision: `alias real = f64;` (or f32), the trig
-//! functions, then the kernel (the column and podium kernels after their shared
-//! `steps.wgsl`).
+//! functions, the bindings every kernel shares (`bindings.wgsl`), then the kernel (the
+//! column and podium kernels after their shared `Params`, `steps.wgsl`).
 
 use crate::backend::Precision;
 
@@ -10,7 +10,9 @@ const TRIG_EVAL: &str = include_str!("../shaders/trig_eval.wgsl");
 const ENSEMBLE: &str = include_str!("../shaders/ensemble.wgsl");
 const COLUMN: &str = include_str!("../shaders/column.wgsl");
 const PODIUM: &str = include_str!("../shaders/podium.wgsl");
-/// The `Params` uniform and bindings of the column and podium kernels.
+/// The bindings 0-7 every kernel shares.
+const BINDINGS: &str = include_str!("../shaders/bindings.wgsl");
+/// The `Params` uniform of the column and podium kernels.
 const STEPS: &str = include_str!("../shaders/steps.wgsl");
 
 /// Which sin and cos a shader uses.
@@ -47,17 +49,17 @@ fn header(precision: Precision, trig: Trig) -> String {
 
 /// The ensemble kernel (entry point `ensemble`).
 pub(crate) fn ensemble_source(precision: Precision) -> String {
-    header(precision, Trig::Ours) + ENSEMBLE
+    header(precision, Trig::Ours) + BINDINGS + ENSEMBLE
 }
 
 /// The column-foundation kernel (entry point `column`).
 pub(crate) fn column_source(precision: Precision) -> String {
-    header(precision, Trig::Ours) + STEPS + COLUMN
+    header(precision, Trig::Ours) + BINDINGS + STEPS + COLUMN
 }
 
 /// The podium kernel (entry point `podium`).
 pub(crate) fn podium_source(precision: Precision) -> String {
-    header(precision, Trig::Ours) + STEPS + PODIUM
+    header(precision, Trig::Ours) + BINDINGS + STEPS + PODIUM
 }
 
 /// The trig evaluation kernel (entry point `trig`).
