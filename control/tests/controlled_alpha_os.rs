@@ -40,7 +40,6 @@ fn fe_building(bld: &ShearBuilding) -> Domain {
         let (nodes, coords) = d
             .element_nodes(tag, &[NodeTag(i as u32), NodeTag(i as u32 + 1)])
             .unwrap();
-        let coords: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
         let e = ZeroLength::new(
             &nodes,
             &coords,

@@ -2,7 +2,7 @@
 //! nodal response. Addressed by dense indices inside, by user tags at the edge.
 
 use crate::constraint::{MpConstraint, SpConstraint, SpKind};
-use crate::element::Element;
+use crate::element::{Element, ElementError};
 use crate::error::ModelError;
 use crate::node::Node;
 use crate::pattern::{LoadPattern, NodalLoad};
@@ -20,6 +20,10 @@ pub struct Domain {
     node_index: HashMap<NodeTag, NodeIdx>,
     pub(crate) elements: Vec<Box<dyn Element>>,
     ele_tags: Vec<EleTag>,
+    /// The handle of each element, parallel to `elements`; increasing, since handles are
+    /// issued in insertion order and removal keeps the order.
+    ele_handles: Vec<EleIdx>,
+    next_handle: usize,
     ele_index: HashMap<EleTag, EleIdx>,
     pub(crate) sps: Vec<SpConstraint>,
     pub(crate) mps: Vec<MpConstraint>,
@@ -45,6 +49,14 @@ fn check_finite_all(object: String, values: &[f64]) -> Result<(), ModelError> {
     }
 }
 
+/// The error for a handle whose element was removed.
+fn removed(handle: EleIdx) -> ModelError {
+    ModelError::Invalid {
+        object: format!("element handle {}", handle.0),
+        reason: "its element was removed".into(),
+    }
+}
+
 impl Domain {
     /// A model with `ndm` dimensions (1, 2 or 3) and `ndf` DOFs per node by default
     /// (OpenSees `model basic -ndm ndm -ndf ndf`).
@@ -62,6 +74,8 @@ impl Domain {
             node_index: HashMap::new(),
             elements: Vec::new(),
             ele_tags: Vec::new(),
+            ele_handles: Vec::new(),
+            next_handle: 0,
             ele_index: HashMap::new(),
             sps: Vec::new(),
             mps: Vec::new(),
@@ -203,7 +217,9 @@ impl Domain {
         Ok(&self.nodes[idx.0].coords)
     }
 
-    /// Adds an element built on this domain's nodes.
+    /// Adds an element built on this domain's nodes. The returned handle keeps naming this
+    /// element for the domain's life: removing other elements does not change its meaning,
+    /// and after this element is removed it names none ([`Domain::element_at`]).
     pub fn add_element(
         &mut self,
         tag: EleTag,
@@ -230,37 +246,78 @@ impl Domain {
                 });
             }
         }
-        let idx = EleIdx(self.elements.len());
+        let handle = EleIdx(self.next_handle);
+        self.next_handle += 1;
         self.elements.push(element);
         self.ele_tags.push(tag);
-        self.ele_index.insert(tag, idx);
+        self.ele_handles.push(handle);
+        self.ele_index.insert(tag, handle);
         self.version += 1;
-        Ok(idx)
+        Ok(handle)
     }
 
-    /// Node indices for tags, for element constructors; errors name the element.
+    /// Builds an element on tagged nodes and adds it: `build` receives the nodes' indices and
+    /// coordinates (what every element constructor takes), and an [`ElementError`] it
+    /// returns is reported as [`ModelError::Element`] with `tag`.
+    pub fn add_element_with<E: Element + 'static>(
+        &mut self,
+        tag: EleTag,
+        nodes: &[NodeTag],
+        build: impl FnOnce(&[NodeIdx], &[&[f64]]) -> Result<E, ElementError>,
+    ) -> Result<EleIdx, ModelError> {
+        let (idx, coords) = self.element_nodes(tag, nodes)?;
+        let element = build(&idx, &coords).map_err(|source| ModelError::Element {
+            element: tag,
+            source,
+        })?;
+        self.add_element(tag, Box::new(element))
+    }
+
+    /// Node indices and coordinates for tags, as element constructors take them; errors
+    /// name the element.
     pub fn element_nodes(
         &self,
         element: EleTag,
         tags: &[NodeTag],
-    ) -> Result<(Vec<NodeIdx>, Vec<Vec<f64>>), ModelError> {
+    ) -> Result<(Vec<NodeIdx>, Vec<&[f64]>), ModelError> {
         let mut idx = Vec::with_capacity(tags.len());
         let mut coords = Vec::with_capacity(tags.len());
         for &t in tags {
             let i = self.node_idx(t, &element.to_string())?;
             idx.push(i);
-            coords.push(self.nodes[i.0].coords.clone());
+            coords.push(self.nodes[i.0].coords.as_slice());
         }
         Ok((idx, coords))
     }
 
+    /// Position in `elements` of a live handle.
+    fn position(&self, handle: EleIdx) -> Option<usize> {
+        self.ele_handles.binary_search(&handle).ok()
+    }
+
     /// Element by tag.
     pub fn element(&self, tag: EleTag) -> Result<&dyn Element, ModelError> {
-        let idx = self
-            .ele_index
+        self.element_at(self.element_handle(tag)?)
+    }
+
+    /// The handle of an element by tag (as [`Domain::add_element`] returned it).
+    pub fn element_handle(&self, tag: EleTag) -> Result<EleIdx, ModelError> {
+        self.ele_index
             .get(&tag)
-            .ok_or(ModelError::MissingElement(tag))?;
-        Ok(self.elements[idx.0].as_ref())
+            .copied()
+            .ok_or(ModelError::MissingElement(tag))
+    }
+
+    /// Element by handle; an error once that element was removed.
+    pub fn element_at(&self, handle: EleIdx) -> Result<&dyn Element, ModelError> {
+        let pos = self.position(handle).ok_or_else(|| removed(handle))?;
+        Ok(self.elements[pos].as_ref())
+    }
+
+    /// Tag of the element a handle names; an error once that element was removed.
+    pub fn element_tag(&self, handle: EleIdx) -> Result<EleTag, ModelError> {
+        let pos = self.position(handle).ok_or_else(|| removed(handle))?;
+        Ok(self.ele_tags[pos])
     }
 
     /// Element tags, in index order.
@@ -270,15 +327,14 @@ impl Domain {
 
     /// Removes an element (OpenSees `remove element`).
     pub fn remove_element(&mut self, tag: EleTag) -> Result<Box<dyn Element>, ModelError> {
-        let idx = self
+        let handle = self
             .ele_index
             .remove(&tag)
             .ok_or(ModelError::MissingElement(tag))?;
-        let e = self.elements.remove(idx.0);
-        self.ele_tags.remove(idx.0);
-        for (i, t) in self.ele_tags.iter().enumerate() {
-            self.ele_index.insert(*t, EleIdx(i));
-        }
+        let pos = self.position(handle).ok_or_else(|| removed(handle))?;
+        let e = self.elements.remove(pos);
+        self.ele_tags.remove(pos);
+        self.ele_handles.remove(pos);
         self.version += 1;
         Ok(e)
     }

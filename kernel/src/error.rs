@@ -3,6 +3,7 @@
 
 use crate::element::ElementError;
 use crate::linear::SolveError;
+use crate::material::MaterialError;
 use crate::tags::{EleTag, NodeTag};
 use thiserror::Error;
 
@@ -52,6 +53,14 @@ pub enum ModelError {
         /// Its error.
         source: ElementError,
     },
+    /// An element rejected its construction input where no tag is known (`?` on an element
+    /// constructor). [`crate::Domain::add_element_with`] builds an element on tagged nodes
+    /// and reports [`ModelError::Element`] with its tag instead.
+    #[error("element: {0}")]
+    UntaggedElement(#[from] ElementError),
+    /// A material or section rejected its parameters (`?` on a material constructor).
+    #[error("{0}")]
+    Material(#[from] MaterialError),
 }
 
 /// Error of an analysis step or analysis set-up.

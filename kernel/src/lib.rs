@@ -24,6 +24,7 @@ pub mod pattern;
 pub mod rayleigh;
 pub mod recorder;
 pub mod response;
+pub mod setup;
 pub mod tags;
 pub mod time_series;
 

@@ -13,28 +13,27 @@
 //! d.add_node(NodeTag(1), &[0.0])?;
 //! d.fix(NodeTag(0), &[true])?;
 //! d.set_mass(NodeTag(1), &[1.0])?;
-//! let (nodes, coords) = d.element_nodes(EleTag(1), &[NodeTag(0), NodeTag(1)])?;
-//! let coords: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
-//! let spring = ZeroLength::new(&nodes, &coords, 1, 1, vec![Box::new(Elastic::new(100.0)?)], &[1], Orientation::default())?;
-//! d.add_element(EleTag(1), Box::new(spring))?;
+//! d.add_element_with(EleTag(1), &[NodeTag(0), NodeTag(1)], |nodes, coords| {
+//!     let spring = Elastic::new(100.0)?;
+//!     ZeroLength::new(nodes, coords, 1, 1, vec![Box::new(spring)], &[1], Orientation::default())
+//! })?;
 //! assert_eq!(d.element_tags().len(), 1);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 #![warn(missing_docs)]
 
-pub mod bridge;
-pub mod models;
-
+pub use seisfe_control as control;
 pub use seisfe_elements as elements;
 pub use seisfe_kernel as kernel;
 pub use seisfe_materials as materials;
+pub use seisfe_models as models;
 pub use seisfe_motions as motions;
 pub use seisfe_rocking as rocking;
 pub use seisfe_solvers as solvers;
 
 /// The names most analyses need.
 pub mod prelude {
-    pub use crate::bridge::{ground_acceleration_series, uniform_excitation};
+    pub use seisfe_models::excitation::{ground_acceleration_series, uniform_excitation};
     pub use seisfe_elements::{
         CoordTransform, CorotTransf2d, CorotTransf3d, ElasticBeamColumn, LinearTransf2d,
         LinearTransf3d, Orientation, TwoNodeLink, ZeroLength,
@@ -51,6 +50,7 @@ pub mod prelude {
     pub use seisfe_solvers::linear::{
         default_solver, DenseCholesky, DenseLu, SparseCholesky, SparseLu,
     };
+    pub use seisfe_solvers::setup::OpenSeesDefaults;
     pub use seisfe_solvers::{
         AlphaOs, Broyden, CentralDifference, DisplacementControl, GeneralizedAlpha, Hht,
         KrylovNewton, LinearAlgorithm, LoadControl, ModifiedNewton, Newmark, Newton,

@@ -27,7 +27,6 @@ const TIP: NodeTag = NodeTag(201);
 fn beam(d: &mut Domain, tag: u32, a: NodeTag, b: NodeTag, vecxz: [f64; 3]) {
     let tag = EleTag(tag);
     let (nodes, coords) = d.element_nodes(tag, &[a, b]).unwrap();
-    let coords: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
     let s = ElasticSection3d {
         e: 3.0e7,
         a: 0.16,

@@ -17,7 +17,6 @@ fn tip_moment_rolls_the_cantilever_into_a_circle() {
     for i in 0..n {
         let tag = EleTag(i + 1);
         let (nodes, coords) = d.element_nodes(tag, &[NodeTag(i), NodeTag(i + 1)]).unwrap();
-        let coords: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
         let section = ElasticSection2d {
             e: 1.0,
             a: ea,

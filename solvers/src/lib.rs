@@ -11,6 +11,7 @@ pub mod linear;
 
 pub mod algorithm;
 pub mod integrator;
+pub mod setup;
 pub mod substructure;
 pub mod test;
 

@@ -189,7 +189,6 @@ pub(crate) fn add_element(
     build: impl FnOnce(&[NodeIdx], &[&[f64]]) -> Result<Box<dyn Element>, ElementError>,
 ) -> Result<(), FeError> {
     let (idx, coords) = d.element_nodes(tag, nodes)?;
-    let coords: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
     let element = build(&idx, &coords).map_err(|source| ModelError::Element {
         element: tag,
         source,

@@ -119,7 +119,6 @@ fn wall(per_story: usize, sec: &SectionAggregator) -> Result<(Domain, NodeTag), 
         let tag = EleTag(k as u32 + 1);
         let (nodes, coords) =
             d.element_nodes(tag, &[NodeTag(k as u32 + 1), NodeTag(k as u32 + 2)])?;
-        let coords: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
         let secs = vec![Box::new(sec.clone()) as Box<dyn Section>];
         let el = ForceBeamColumn::new_2d(&nodes, &coords, 2, secs, &integ, GeomTransf::PDelta)
             .map_err(|source| ModelError::Element {
