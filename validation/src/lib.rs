@@ -6,7 +6,6 @@
 //! `DIR/ID.json` and `DIR/ID.svg` (ARCHITECTURE.md, "Validation contract").
 #![warn(missing_docs)]
 
-pub mod cases;
 pub mod entries;
 pub mod plot;
 pub mod reference;

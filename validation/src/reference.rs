@@ -1,6 +1,9 @@
 //! Reading OpenSees reference results (`shared/reference/`) through the data directory.
 
 use crate::registry::ValidationError;
+use seisfe::materials::FiberSection2d;
+use seisfe::models::fiber_wall::{self, Variant};
+use seisfe::models::frame9::{Frame9, SUMMARY};
 use seisfe::motions::data::data_path;
 
 /// Parsed JSON of a reference file (relative to the data directory).
@@ -81,4 +84,48 @@ pub fn csv(relative: &str) -> Result<(Vec<String>, Vec<Vec<f64>>), ValidationErr
         })?);
     }
     Ok((header, rows))
+}
+
+// --- reference files as model parameters
+
+/// The frame of `reference/frame_modal_pdelta` from its `summary.json`.
+pub fn frame9() -> Result<Frame9, ValidationError> {
+    Ok(Frame9::from_summary(&json(SUMMARY)?)?)
+}
+
+/// The fiber list written by the reference run (`y, z, A, matTag`).
+pub const FIBERS: &str = "reference/fiber_cyclic/out/section_fibers.csv";
+
+/// The `fiber_cyclic` wall section from the reference's exact fiber list ([`FIBERS`]).
+pub fn fiber_cyclic_section() -> Result<FiberSection2d, ValidationError> {
+    let (_, rows) = csv(FIBERS)?;
+    let fibers = rows
+        .iter()
+        .map(|r| match r[..] {
+            [y, z, a, tag, ..] => Ok((y, z, a, tag as u32)),
+            _ => Err(ValidationError::Reference {
+                file: FIBERS.into(),
+                message: format!("row {r:?} has fewer than 4 columns"),
+            }),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(fiber_wall::section_from_fibers(&fibers)?)
+}
+
+/// `(u_top, base_shear)` of the reference run of `variant`
+/// (`reference/fiber_cyclic/out/{name}_cyclic.csv`), one row per step.
+pub fn fiber_cyclic_reference(variant: Variant) -> Result<Vec<(f64, f64)>, ValidationError> {
+    let file = format!("reference/fiber_cyclic/out/{}_cyclic.csv", variant.name());
+    let (header, rows) = csv(&file)?;
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| ValidationError::Reference {
+                file: file.clone(),
+                message: format!("no column {name}"),
+            })
+    };
+    let (cu, cv) = (col("u_top_in")?, col("base_shear_kip")?);
+    Ok(rows.iter().map(|r| (r[cu], r[cv])).collect())
 }

@@ -27,6 +27,33 @@ pub enum ValidationError {
     /// Analysis failed.
     #[error(transparent)]
     Analysis(#[from] seisfe::kernel::AnalysisError),
+    /// A model could not be built or run (a missing data file is [`ValidationError::MissingData`]).
+    #[error(transparent)]
+    Models(seisfe::models::Error),
+    /// A material or section rejected its parameters.
+    #[error(transparent)]
+    Material(#[from] seisfe::kernel::MaterialError),
+    /// An element or beam integration rejected its input.
+    #[error(transparent)]
+    Element(#[from] seisfe::kernel::ElementError),
+    /// An analytical rocking model failed.
+    #[error(transparent)]
+    Rocking(#[from] seisfe::rocking::RockingError),
+    /// An ODE integration failed.
+    #[error(transparent)]
+    Ode(#[from] seisfe::rocking::OdeError),
+    /// An FE rocking model failed.
+    #[error(transparent)]
+    RockingFe(#[from] seisfe::rocking::fe::FeError),
+    /// Controller design or simulation failed.
+    #[error(transparent)]
+    Control(#[from] seisfe::control::ControlError),
+    /// A partitioned analysis failed.
+    #[error(transparent)]
+    Substructure(#[from] seisfe::solvers::substructure::SubstructureError),
+    /// An ensemble run failed.
+    #[error(transparent)]
+    Ensemble(#[from] seisfe_gpu::EnsembleError),
     /// A reference file is malformed.
     #[error("reference {file}: {message}")]
     Reference {
@@ -38,6 +65,15 @@ pub enum ValidationError {
     /// Anything else.
     #[error("{0}")]
     Other(String),
+}
+
+impl From<seisfe::models::Error> for ValidationError {
+    fn from(e: seisfe::models::Error) -> Self {
+        match e {
+            seisfe::models::Error::MissingData(m) => Self::MissingData(m),
+            e => Self::Models(e),
+        }
+    }
 }
 
 /// A registry entry.

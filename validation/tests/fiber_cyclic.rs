@@ -1,12 +1,13 @@
 //! The RC wall of OpenSees's `fiber_cyclic` reference (reference README section 4) through
-//! `cases::fiber_wall`: base shear at every step within 2 % of OpenSees's peak base shear and
+//! `seisfe::models::fiber_wall`: base shear at every step within 2 % of OpenSees's peak base shear and
 //! the half-cycle envelope within 1 %, for the force-based (3 elements) and displacement-based
 //! (6 elements) models; and parallel element state determination equal to sequential.
 //!
 //! The default suite runs the protocol up to the end of the 1 % drift cycles (the `fig5.2`
 //! entry runs all 6048 steps).
 
-use seisfe_validation::cases::fiber_wall::{self, Variant};
+use seisfe::models::fiber_wall::{self, Variant};
+use seisfe_validation::reference;
 
 /// Steps up to the end of the 1 % drift cycles (0.25, 0.5, 1 % x 2 cycles).
 fn prefix() -> usize {
@@ -15,8 +16,8 @@ fn prefix() -> usize {
 
 fn check(variant: Variant) {
     let (Ok(sec), Ok(reference)) = (
-        fiber_wall::section(),
-        fiber_wall::reference_history(variant),
+        reference::fiber_cyclic_section(),
+        reference::fiber_cyclic_reference(variant),
     ) else {
         println!("fiber_cyclic reference missing: skipped");
         return;
@@ -58,7 +59,7 @@ fn disp_based_wall_to_one_percent_drift() {
 /// (rayon) gives the sequential numbers bit for bit.
 #[test]
 fn parallel_state_determination_equals_sequential() {
-    let Ok(sec) = fiber_wall::section() else {
+    let Ok(sec) = reference::fiber_cyclic_section() else {
         println!("fiber_cyclic reference missing: skipped");
         return;
     };

@@ -3,12 +3,12 @@
 //! displacement history within 1 % of its peak over the 20 s of El Centro.
 
 use seisfe::models::PlaneFrame;
-use seisfe_validation::cases::{frame9, frame9_fiber};
+use seisfe::models::{frame9, frame9_fiber};
 use seisfe_validation::reference;
 
 #[test]
 fn fiber_frame_matches_opensees() {
-    let mut p = match frame9_fiber::prepare(1.0) {
+    let mut p = match reference::frame9().and_then(|f| Ok(frame9_fiber::prepare(&f, 1.0)?)) {
         Ok(p) => p,
         Err(seisfe_validation::ValidationError::MissingData(e)) => {
             eprintln!("skipped: {e}");

@@ -1,13 +1,13 @@
 //! `reference/frame_modal_pdelta`, elastic P-Delta variant: periods before and after gravity
 //! within 1e-6 of OpenSees, roof displacement history within 1 % of its peak.
 
+use seisfe::models::frame9;
 use seisfe::models::PlaneFrame;
-use seisfe_validation::cases::frame9;
 use seisfe_validation::reference;
 
 #[test]
 fn periods_and_roof_history_match_opensees() {
-    let mut p = match frame9::prepare() {
+    let mut p = match reference::frame9().and_then(|f| Ok(frame9::prepare(&f)?)) {
         Ok(p) => p,
         Err(seisfe_validation::ValidationError::MissingData(e)) => {
             eprintln!("skipped: {e}");

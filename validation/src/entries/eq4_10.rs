@@ -13,9 +13,9 @@
 //! Fig. 4.12 itself is the moment-rotation law of the block and of the SM spring, not a
 //! result; it has no entry of its own.
 
+use super::common::Quiet;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
-use seisfe::motions::Excitation;
 use seisfe::rocking::rigid::physics::housner_energy_ratio;
 use seisfe::rocking::rigid::{
     free_rocking_period, housner_period, rock, BlockState, RigidBlock, RockingResponse,
@@ -23,28 +23,15 @@ use seisfe::rocking::rigid::{
 use seisfe::rocking::RockingOptions;
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "eq4.10",
         title: "Free rocking of a rigid block: Housner's energy ratio per impact and the free-rocking period",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
-}
-
-/// Maps any error of the rocking or motion crates into the registry's error.
-pub(super) fn err(e: impl std::fmt::Display) -> ValidationError {
-    ValidationError::Other(e.to_string())
-}
-
-/// No ground motion.
-pub(super) struct Quiet;
-
-impl Excitation for Quiet {
-    fn accel(&self, _t: f64) -> f64 {
-        0.0
-    }
+    }]
 }
 
 /// Block size R (m) of every run; the dimensionless results do not depend on it.
@@ -55,7 +42,7 @@ fn free(blk: &RigidBlock, theta0: f64, t_end: f64) -> Result<RockingResponse, Va
     let mut opts = RockingOptions::new(t_end);
     opts.output_dt = 0.01;
     opts.rest_velocity = 1e-9;
-    rock(blk, &Quiet, &BlockState::tilted(theta0, 0.0), &opts).map_err(err)
+    Ok(rock(blk, &Quiet, &BlockState::tilted(theta0, 0.0), &opts)?)
 }
 
 /// `θ'2 / θ'1` from conservation of angular momentum about the impacting corner O' of a
@@ -92,7 +79,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         "p T",
     );
     for &alpha in alphas {
-        let blk = RigidBlock::from_size_slenderness(SIZE, alpha).map_err(err)?;
+        let blk = RigidBlock::from_size_slenderness(SIZE, alpha)?;
         let (b, h) = (blk.b(), blk.h());
         let r_theory = (1.0 - 1.5 * alpha.sin().powi(2)).powi(2);
 
@@ -139,7 +126,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         ));
 
         // periods with elastic impacts
-        let elastic = blk.with_restitution(1.0).map_err(err)?;
+        let elastic = blk.with_restitution(1.0)?;
         let p = elastic.p();
         let mut sim_pts = Vec::new();
         let mut exact_pts = Vec::new();
@@ -147,8 +134,8 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         let (mut worst_exact, mut worst_housner) = (0.0f64, 0.0f64);
         for &q in &ratios {
             let theta0 = q * alpha;
-            let exact = free_rocking_period(p, alpha, theta0).map_err(err)?;
-            let housner = housner_period(p, alpha, theta0).map_err(err)?;
+            let exact = free_rocking_period(p, alpha, theta0)?;
+            let housner = housner_period(p, alpha, theta0)?;
             let run = free(&elastic, theta0, 2.2 * exact)?;
             if run.impacts.len() < 3 {
                 return Err(ValidationError::Other(format!(

@@ -7,15 +7,16 @@
 //! Table 2.4, Fig. 2.13 SMC on the original vs the first-story-disturbed (10 % stiffness and
 //! yield drift) structure. Checks are the text's claims (Section 2.6.3).
 
-use super::table2_4::{
+use super::common::RunFn;
+use super::common::{
     average, damper_scale, noniterative, noniterative_story, DamperScale, GENETIC_ROW, SMC_ROW,
 };
-use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::shear8_control::{
+    peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT,
+};
 use serde_json::json;
-
-type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
 
 /// `quick_in_tests`: the entries whose checks all pass (about 1 s each).
 fn entry(id: &'static str, title: &'static str, quick_in_tests: bool, run: RunFn) -> Entry {
@@ -28,8 +29,13 @@ fn entry(id: &'static str, title: &'static str, quick_in_tests: bool, run: RunFn
     }
 }
 
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![entry_10(), entry_11(), entry_12(), entry_13()]
+}
+
 /// `fig2.10`.
-pub(super) fn entry_10() -> Entry {
+fn entry_10() -> Entry {
     entry(
         "fig2.10",
         "Active SMC vs passive designs from it (noniterative, equivalent-average whole and peak window)",
@@ -38,7 +44,7 @@ pub(super) fn entry_10() -> Entry {
     )
 }
 /// `fig2.11`.
-pub(super) fn entry_11() -> Entry {
+fn entry_11() -> Entry {
     entry(
         "fig2.11",
         "LQR vs SMC, active and passive (noniterative designs)",
@@ -47,7 +53,7 @@ pub(super) fn entry_11() -> Entry {
     )
 }
 /// `fig2.12`.
-pub(super) fn entry_12() -> Entry {
+fn entry_12() -> Entry {
     entry(
         "fig2.12",
         "Passive designs from LQR and SMC vs the hybrid-genetic design of Table 2.4",
@@ -56,7 +62,7 @@ pub(super) fn entry_12() -> Entry {
     )
 }
 /// `fig2.13`.
-pub(super) fn entry_13() -> Entry {
+fn entry_13() -> Entry {
     entry(
         "fig2.13",
         "SMC on the original vs the first-story-disturbed (10 %) structure",
@@ -345,7 +351,7 @@ fn run(fig: Figure, _opts: &RunOptions) -> Result<Outcome, ValidationError> {
     }
     Ok(Outcome {
         inputs: json!({
-            "record": crate::cases::shear8_control::RECORD,
+            "record": seisfe::models::shear8_control::RECORD,
             "dt": dt,
             "building": "Table 2.2, Steel01 stories (dy = 0.02 m, b = 0.1), no inherent damping",
             "active": "LQR (Q = I, R = 1e-7 I) folded into the alpha-OS; SMC alpha* = 0.9, u_max = 8500 kN, delta = 1e6 at the predictor",

@@ -15,15 +15,16 @@ use seisfe::rocking::ode::{integrate, EventSystem, OdeOptions};
 use serde_json::json;
 use std::f64::consts::PI;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig2.2",
         title:
             "MR damper element (time-stepped) vs adaptive ODE solution under harmonic displacement",
         status: Status::Substitute,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 const AMP: f64 = 1.0; // cm
@@ -32,10 +33,6 @@ const FREQ: f64 = 2.5; // Hz
 fn motion(t: f64) -> (f64, f64) {
     let w = 2.0 * PI * FREQ;
     (AMP * (w * t).sin(), AMP * w * (w * t).cos())
-}
-
-fn err(e: impl std::fmt::Display) -> ValidationError {
-    ValidationError::Other(e.to_string())
 }
 
 /// The element in a domain: node 1 fixed, node 2 prescribed; Newmark average acceleration
@@ -62,23 +59,20 @@ fn element_run(
         Some(Box::new(FnSeries::new("v", |t| motion(t).1))),
         None,
     )?;
-    let (nodes, coords) = d.element_nodes(EleTag(1), &[NodeTag(1), NodeTag(2)])?;
-    let c: Vec<&[f64]> = coords.iter().map(|c| c.as_slice()).collect();
     let v = VoltageCommand::new(volts);
-    let damper = MrDamper::new(&nodes, &c, 1, 1, 1, Orientation::default(), p, v).map_err(err)?;
-    d.add_element(EleTag(1), Box::new(damper))?;
-    let (nodes, coords) = d.element_nodes(EleTag(2), &[NodeTag(1), NodeTag(3)])?;
-    let c: Vec<&[f64]> = coords.iter().map(|c| c.as_slice()).collect();
+    d.add_element_with(EleTag(1), &[NodeTag(1), NodeTag(2)], |nodes, c| {
+        MrDamper::new(nodes, c, 1, 1, 1, Orientation::default(), p, v)
+    })?;
+    let (nodes, c) = d.element_nodes(EleTag(2), &[NodeTag(1), NodeTag(3)])?;
     let spring = ZeroLength::new(
         &nodes,
         &c,
         1,
         1,
-        vec![Box::new(Elastic::new(100.0).map_err(err)?)],
+        vec![Box::new(Elastic::new(100.0)?)],
         &[1],
         Orientation::default(),
-    )
-    .map_err(err)?;
+    )?;
     d.add_element(EleTag(2), Box::new(spring))?;
     let mut an = Analysis::new(AnalysisSetup {
         integrator: Box::new(Newmark::average_acceleration()),
@@ -135,7 +129,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             output_dt: Some(dt),
             ..OdeOptions::default()
         };
-        let traj = integrate(&mut ode, 0.0, [0.0; 3], t_end, &o).map_err(err)?;
+        let traj = integrate(&mut ode, 0.0, [0.0; 3], t_end, &o)?;
         let ode_force: Vec<f64> = traj
             .t
             .iter()
@@ -152,7 +146,9 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             if let Some(&fo) = ode_force.get(i) {
                 worst = worst.max((f - fo).abs());
             } else {
-                return Err(err(format!("no ODE sample at step {k} (t = {t})")));
+                return Err(ValidationError::Other(format!(
+                    "no ODE sample at step {k} (t = {t})"
+                )));
             }
         }
         checks.push(Check::at_most(

@@ -14,15 +14,16 @@
 //! rate-dependent ones the kernel puts the device damping tangent into the effective matrix,
 //! UI-SIMCOR only the predictor force: an O(dt) difference).
 //!
-//! Substitute: the HIT frame (Xi 2014) is not in the text; see [`crate::cases::hit3`] for
+//! Substitute: the HIT frame (Xi 2014) is not in the text; see [`seisfe::models::hit3`] for
 //! the laboratory-scale bilinear shear frame used, with the Table 2.1 devices. The MR
 //! damper is Spencer et al. (1997) at a constant 0 V (the Xi 2014 identification is not in
 //! the text); for (b) the dissertation compared with a MATLAB ODE solution, here with the
 //! monolithic kernel model as for the other three.
 
-use crate::cases::hit3::{self, History, Strategy};
+use super::common::RunFn;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::hit3::{self, History, Strategy};
 use seisfe::prelude::*;
 use seisfe::solvers::substructure::AccelIteration;
 use serde_json::json;
@@ -44,10 +45,13 @@ fn entry(id: &'static str, title: &'static str, quick_in_tests: bool, run: RunFn
     }
 }
 
-type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![entry_a(), entry_b(), entry_c(), entry_d()]
+}
 
 /// `fig2.4`: base isolation.
-pub(super) fn entry_a() -> Entry {
+fn entry_a() -> Entry {
     entry(
         "fig2.4",
         "Hybrid vs whole model: 3-story frame on Bouc-Wen base isolators",
@@ -57,7 +61,7 @@ pub(super) fn entry_a() -> Entry {
 }
 
 /// `fig2.5`: MR damper.
-pub(super) fn entry_b() -> Entry {
+fn entry_b() -> Entry {
     entry(
         "fig2.5",
         "Hybrid vs whole model: 3-story frame with an MR damper at the first floor",
@@ -67,7 +71,7 @@ pub(super) fn entry_b() -> Entry {
 }
 
 /// `fig2.6`: nonlinear viscous dampers.
-pub(super) fn entry_c() -> Entry {
+fn entry_c() -> Entry {
     entry(
         "fig2.6",
         "Hybrid vs whole model: 3-story frame with nonlinear viscous dampers",
@@ -77,7 +81,7 @@ pub(super) fn entry_c() -> Entry {
 }
 
 /// `fig2.7`: isolation plus damper.
-pub(super) fn entry_d() -> Entry {
+fn entry_d() -> Entry {
     entry(
         "fig2.7",
         "Hybrid vs whole model: 3-story frame, isolation plus nonlinear damper",

@@ -10,21 +10,22 @@
 //! linear: the comparison measures the effect of the inelasticity, reported with a loose
 //! bound only.
 
-use crate::cases::shear8_control::{
-    peaks, record, run_fe, run_linear, Active, History, Stories, DY,
-};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::shear8_control::{
+    peaks, record, run_fe, run_linear, Active, History, Stories, DY,
+};
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig2.9",
         title: "LQR and SMC: reduced linear shear model vs nonlinear FE model with the controller in the alpha-OS",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 /// Substeps of the reduced linear model per FE step.
@@ -138,12 +139,12 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     }
     Ok(Outcome {
         inputs: json!({
-            "record": crate::cases::shear8_control::RECORD,
+            "record": seisfe::models::shear8_control::RECORD,
             "dt": dt,
             "duration_s": t_end,
             "linear_model": "Eq. 2.28-2.29, elastic story stiffnesses, exact discretisation (ZOH control, FOH ground) at dt / 16",
             "fe_model": "Steel01 stories (2 cm yield, b = 0.1), alpha-OS alpha = 0; LQR folded (Eq. 2.34), SMC device form at the predictor",
-            "lqr_weights": format!("Q = I, R = {:e} I", crate::cases::shear8_control::LQR_R_SCALE),
+            "lqr_weights": format!("Q = I, R = {:e} I", seisfe::models::shear8_control::LQR_R_SCALE),
         }),
         checks,
         plot: Some(plot),

@@ -1,23 +1,24 @@
 //! Figure 3.10: `J*` (Eq. 3.12) of the design cases for four isolation systems (bearing
 //! stiffness 2500, 5000, 10000, 15000 kN/m, yield displacement 0.06 m) under Newhall, both
-//! directions, on the substitute bridge ([`crate::cases::bridge2`]).
+//! directions, on the substitute bridge ([`seisfe::models::bridge2`]).
 
-use crate::cases::bridge2::{input, model_json, study, CASES, DIRECTIONS};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::bridge2::{input, model_json, study, CASES, DIRECTIONS};
 use serde_json::json;
 
 /// Bearing stiffnesses of Section 3.4.2 (kN/m per bearing).
 const SYSTEMS: [f64; 4] = [2500.0, 5000.0, 10000.0, 15000.0];
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig3.10",
         title: "J* of the design cases for four isolation systems (substitute bridge, Newhall)",
         status: Status::Substitute,
         quick_in_tests: false,
         run,
-    }
+    }]
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {

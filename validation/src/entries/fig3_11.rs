@@ -1,22 +1,23 @@
 //! Figure 3.11: `J*` (Eq. 3.12) of the design cases under the three near-fault records of
 //! Table 3.3 (Rinaldi, Sylmar, Cape Mendocino; fault-normal transverse, fault-parallel
-//! longitudinal) on the substitute bridge ([`crate::cases::bridge2`]). Cape Mendocino's
+//! longitudinal) on the substitute bridge ([`seisfe::models::bridge2`]). Cape Mendocino's
 //! second component is not in `shared/ground_motions`: its longitudinal J* is absent.
 
-use crate::cases::bridge2::{input, model_json, study, BEARING, CASES, DIRECTIONS, RECORDS};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::bridge2::{input, model_json, study, BEARING, CASES, DIRECTIONS, RECORDS};
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig3.11",
         title:
             "J* of the design cases under Rinaldi, Sylmar and Cape Mendocino (substitute bridge)",
         status: Status::Substitute,
         quick_in_tests: false,
         run,
-    }
+    }]
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {

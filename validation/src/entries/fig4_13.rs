@@ -9,7 +9,7 @@
 //! Eq. 4.31's `c` the SM loses Housner's `r² = (1 - 1.5 sin² α)⁴` (Eq. 4.29) per cycle for
 //! `θ_o / α > 0.5` and `tan α < 0.3`.
 
-use super::eq4_10::{err, Quiet};
+use super::common::Quiet;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::motions::G;
@@ -17,14 +17,15 @@ use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, SpringModelOde};
 use seisfe::rocking::RockingOptions;
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig4.13",
         title: "SM equivalent per-cycle energy-loss ratio r_eq^2 vs theta0/alpha (Eq. 4.29-4.31)",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 const TAN_ALPHA: [f64; 3] = [0.1, 0.2, 0.3];
@@ -44,7 +45,7 @@ fn cycle(sm: &SpringModelOde, theta0: f64, t_end: f64) -> Result<(f64, f64), Val
     let mut opts = RockingOptions::new(t_end);
     opts.output_dt = 1e-4;
     opts.rest_velocity = 0.0;
-    let r = rock(sm, &Quiet, &BlockState::tilted(theta0, 0.0), &opts).map_err(err)?;
+    let r = rock(sm, &Quiet, &BlockState::tilted(theta0, 0.0), &opts)?;
     let second = r.impacts.get(1).ok_or_else(|| {
         ValidationError::Other(format!("SM from {theta0}: no full cycle in {t_end} s"))
     })?;
@@ -140,9 +141,14 @@ fn crossing(ratios: &[f64], req: &[f64], housner: f64) -> Option<f64> {
 }
 
 fn spring_model(tan_alpha: f64, c_bar: f64) -> Result<SpringModelOde, ValidationError> {
-    let blk = RigidBlock::from_size_slenderness(SIZE, tan_alpha.atan()).map_err(err)?;
+    let blk = RigidBlock::from_size_slenderness(SIZE, tan_alpha.atan())?;
     let c = c_bar * MASS * G.sqrt() * SIZE.powf(1.5);
-    SpringModelOde::from_block(&blk, MASS, c, 4.0 / 3.0 * MASS * SIZE * SIZE).map_err(err)
+    Ok(SpringModelOde::from_block(
+        &blk,
+        MASS,
+        c,
+        4.0 / 3.0 * MASS * SIZE * SIZE,
+    )?)
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
@@ -170,8 +176,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             for &q in &ratios {
                 let theta0 = q * alpha;
                 // an undamped cycle is the free-rocking period; damping shortens the swings
-                let t_end = 1.5
-                    * seisfe::rocking::rigid::free_rocking_period(p, alpha, theta0).map_err(err)?;
+                let t_end = 1.5 * seisfe::rocking::rigid::free_rocking_period(p, alpha, theta0)?;
                 let (r, work) = cycle(&sm, theta0, t_end)?;
                 worst_balance = worst_balance.max((1.0 - r - work).abs());
                 req.push(r);

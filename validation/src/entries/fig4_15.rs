@@ -2,79 +2,24 @@
 //! of 0.45 g, Tp = 1 s, against OpenSees's SM (`reference/rock_sm`) and the analytical
 //! (Housner) rigid block.
 
+use super::common::{sm_vs_housner, SmVsHousner};
 use crate::reference;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
-use seisfe::kernel::TrigSeries;
-use seisfe::motions::pulses::TypeA;
 use seisfe::motions::G;
-use seisfe::rocking::fe::{FeHistory, SpringModel, TransientOptions};
-use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, RockingResponse};
-use seisfe::rocking::RockingOptions;
 use serde_json::json;
 
 const CSV: &str = "reference/rock_sm/out/opensees_sm.csv";
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig4.15",
         title: "SM of an 8 m block (tan alpha = 0.25), Type-A pulse 0.45 g, Tp = 1 s, vs OpenSees and Housner",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
-}
-
-pub(super) fn other(e: impl std::fmt::Display) -> ValidationError {
-    ValidationError::Other(e.to_string())
-}
-
-/// The SM of a block and the analytical (Housner) block under the same Type-A pulse.
-pub(super) struct SmVsHousner {
-    /// The block.
-    pub block: RigidBlock,
-    /// Its spring model.
-    pub sm: SpringModel,
-    /// The SM's history.
-    pub fe: FeHistory,
-    /// The analytical response.
-    pub housner: RockingResponse,
-}
-
-/// Runs the SM (Newmark, step `dt`) of the block of half-width `b`, half-height `h` and mass
-/// `mass`, and the analytical block, under the Type-A pulse `ap`, `tp` for `t_end` seconds.
-pub(super) fn sm_vs_housner(
-    b: f64,
-    h: f64,
-    mass: f64,
-    ap: f64,
-    tp: f64,
-    dt: f64,
-    t_end: f64,
-) -> Result<SmVsHousner, ValidationError> {
-    let block = RigidBlock::new(b, h).map_err(other)?;
-    let sm = SpringModel::new(block, mass).map_err(other)?;
-    let mut model = sm.build().map_err(other)?;
-    let fe = model
-        .run(
-            Box::new(TrigSeries::new(0.0, tp, tp, ap)?),
-            &TransientOptions::new(dt, t_end),
-        )
-        .map_err(other)?;
-    let pulse = TypeA::new(ap, tp)?;
-    let housner = rock(
-        &block,
-        &pulse,
-        &BlockState::at_rest(0.0),
-        &RockingOptions::new(t_end).with_breakpoints(&[tp]),
-    )
-    .map_err(other)?;
-    Ok(SmVsHousner {
-        block,
-        sm,
-        fe,
-        housner,
-    })
+    }]
 }
 
 fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {

@@ -4,20 +4,21 @@
 //! amplitude is overestimated and its phase drifts (Section 4.3.2(1)). The dissertation does
 //! not state the pulse period: `T_p = 1 s`, that of Fig. 4.15, is assumed (hence `substitute`).
 
-use super::fig4_15::{other, sm_vs_housner, SmVsHousner};
+use super::common::{sm_vs_housner, SmVsHousner};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::motions::G;
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig4.16",
         title: "SM of a 25.6 m block (tan alpha = 0.36), Type-A pulse 1.0 g, vs Housner (larger error than tan alpha = 0.25)",
         status: Status::Substitute,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 /// Pulse period (s): not given in the dissertation, assumed.
@@ -51,8 +52,8 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     // the Fig. 4.15 case (8 m, tan α = 0.25, 0.45 g, T_p = 1 s) over the same duration
     let slender = sm_vs_housner(1.0, 4.0, 40.0, 0.45 * G, 1.0, dt, t_end)?;
     if stocky.housner.overturned.is_some() || stocky.fe.peak() > stocky.block.slenderness() {
-        return Err(other(
-            "fig4.16: the block overturns under the assumed pulse",
+        return Err(ValidationError::Other(
+            "fig4.16: the block overturns under the assumed pulse".into(),
         ));
     }
     let (hist36, peak36) = errors(&stocky);

@@ -115,9 +115,18 @@ fn study(id: &str) -> Study {
 /// An entry's run function.
 type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
 
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    [
+        "fig4.19", "fig4.20", "fig4.21", "fig4.22", "fig4.24", "fig4.25",
+    ]
+    .map(entry)
+    .into()
+}
+
 /// The entry of figure `id` (`fig4.19`, `fig4.20`, `fig4.21`, `fig4.22`, `fig4.24`,
 /// `fig4.25`).
-pub(super) fn entry(id: &'static str) -> Entry {
+fn entry(id: &'static str) -> Entry {
     let (title, run): (&'static str, RunFn) =
         match id {
             "fig4.19" => ("DRB 4 x 12 m block, Takatori 090: integrator (Newmark, HHT 0.9/0.8/0.67) vs Housner; pulse vs OpenSees", run19),

@@ -3,7 +3,6 @@
 //! [`DeformableRockingBody`] under one input, for one setting of integrator, element count
 //! and time step, and the analytical (Housner) block under the same input.
 
-use super::eq4_10::err;
 use crate::reference;
 use crate::registry::ValidationError;
 use seisfe::kernel::{PathSeries, TimeSeries, TrigSeries};
@@ -15,7 +14,7 @@ use seisfe::rocking::RockingOptions;
 
 /// The block: `2b x 2h = 4 m x 12 m`.
 pub(super) fn block() -> Result<RigidBlock, ValidationError> {
-    RigidBlock::new(2.0, 6.0).map_err(err)
+    Ok(RigidBlock::new(2.0, 6.0)?)
 }
 
 /// Its mass: 4 x 12 x 1 m at 25 t/m³.
@@ -89,17 +88,17 @@ impl Loaded {
         };
         let mut opts = opts;
         opts.output_dt = HOUSNER_DT;
-        rock(&blk, ag, &BlockState::at_rest(0.0), &opts).map_err(err)
+        Ok(rock(&blk, ag, &BlockState::at_rest(0.0), &opts)?)
     }
 
     /// The DRB with `v`'s settings over `t_end`.
     pub fn drb(&self, v: &Variant, t_end: f64) -> Result<FeHistory, ValidationError> {
-        let mut drb = DeformableRockingBody::new(block()?, MASS).map_err(err)?;
+        let mut drb = DeformableRockingBody::new(block()?, MASS)?;
         drb.nel = v.nel;
-        let mut model = drb.build().map_err(err)?;
+        let mut model = drb.build()?;
         let mut opts = TransientOptions::new(v.dt, t_end);
         opts.scheme = v.scheme;
-        model.run(self.series()?, &opts).map_err(err)
+        Ok(model.run(self.series()?, &opts)?)
     }
 }
 

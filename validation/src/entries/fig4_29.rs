@@ -10,7 +10,6 @@
 //! the caption case, which fixes only dimensionless numbers, that the response in `θ/α`
 //! against `p t` is the same for two block sizes (the similarity the caption relies on).
 
-use super::eq4_10::err;
 use crate::reference;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
@@ -21,14 +20,15 @@ use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, RockingResponse};
 use seisfe::rocking::RockingOptions;
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig4.29",
         title: "Rigid block under a Type-A pulse (a_p/(g tan a) = 1.30, w/p = 5.1, a = 0.2) vs scipy references",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 const ALPHA: f64 = 0.2;
@@ -40,13 +40,13 @@ const XI: f64 = 0.005;
 /// The rigid block of half-height `h` with slenderness [`ALPHA`] under the caption's pulse,
 /// run to the dimensionless time `tau_end = p t_end`.
 fn caption_block(h: f64, tau_end: f64) -> Result<(RigidBlock, RockingResponse), ValidationError> {
-    let blk = RigidBlock::new(h * ALPHA.tan(), h).map_err(err)?;
+    let blk = RigidBlock::new(h * ALPHA.tan(), h)?;
     let p = blk.p();
     let tp = 2.0 * std::f64::consts::PI / (W_OVER_P * p);
-    let pulse = TypeA::new(AP_OVER_UPLIFT * G * ALPHA.tan(), tp).map_err(err)?;
+    let pulse = TypeA::new(AP_OVER_UPLIFT * G * ALPHA.tan(), tp)?;
     let mut opts = RockingOptions::new(tau_end / p).with_breakpoints(&[tp]);
     opts.output_dt = 0.01 / p;
-    let r = rock(&blk, &pulse, &BlockState::at_rest(0.0), &opts).map_err(err)?;
+    let r = rock(&blk, &pulse, &BlockState::at_rest(0.0), &opts)?;
     Ok((blk, r))
 }
 
@@ -85,11 +85,11 @@ fn against_reference(
     };
     let (it, ith) = (col("time")?, col("theta")?);
     let t_end = rows.last().map(|r| r[it]).unwrap_or(0.0);
-    let blk = RigidBlock::new(b, h).map_err(err)?;
-    let pulse = TypeA::new(ap_g * G, tp).map_err(err)?;
+    let blk = RigidBlock::new(b, h)?;
+    let pulse = TypeA::new(ap_g * G, tp)?;
     let mut opts = RockingOptions::new(t_end).with_breakpoints(&[tp]);
     opts.output_dt = rows[1][it] - rows[0][it];
-    let r = rock(&blk, &pulse, &BlockState::at_rest(0.0), &opts).map_err(err)?;
+    let r = rock(&blk, &pulse, &BlockState::at_rest(0.0), &opts)?;
     let n = r.theta.len().min(rows.len());
     let max_diff = (0..n)
         .map(|k| (r.theta[k] - rows[k][ith]).abs())
@@ -177,13 +177,12 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     // the deformable column-foundation as the caption's analytical model: a block-shaped
     // column (m_b = 0, I_bc = m R^2 / 3, so that I_o = 4/3 m R^2) with w_n / p = 11.9
     let (b, h) = (blk.b(), blk.h());
-    let col = FlexibleColumn::new(1.0, 0.0, (b * b + h * h) / 3.0, h, b, WN_OVER_P * p, XI)
-        .map_err(err)?;
+    let col = FlexibleColumn::new(1.0, 0.0, (b * b + h * h) / 3.0, h, b, WN_OVER_P * p, XI)?;
     let tp = 2.0 * std::f64::consts::PI / (W_OVER_P * p);
-    let pulse = TypeA::new(AP_OVER_UPLIFT * G * ALPHA.tan(), tp).map_err(err)?;
+    let pulse = TypeA::new(AP_OVER_UPLIFT * G * ALPHA.tan(), tp)?;
     let mut fopts = RockingOptions::new(tau_end / p).with_breakpoints(&[tp]);
     fopts.output_dt = 0.01 / p;
-    let f = rock_flexible(&col, ImpactMechanism::FullContact, &pulse, &fopts).map_err(err)?;
+    let f = rock_flexible(&col, ImpactMechanism::FullContact, &pulse, &fopts)?;
     let flex_pts: Vec<(f64, f64)> =
         f.t.iter()
             .zip(&f.y)

@@ -32,7 +32,6 @@
 //! ratios per impact 0.936 and 0.811, Housner's for these point masses 0.759), the DRB's
 //! known want of impact dissipation under Newmark average acceleration.
 
-use super::eq4_10::err;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::kernel::PathSeries;
@@ -50,8 +49,13 @@ use serde_json::json;
 /// analytical peak (0.53 α at 7.8 s) near the figure's "around 7 sec".
 const SCALE: f64 = 0.5;
 
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    ["fig4.30", "fig4.31"].map(entry).into()
+}
+
 /// The entry of `fig4.30` (rotation) or `fig4.31` (drift).
-pub(super) fn entry(id: &'static str) -> Entry {
+fn entry(id: &'static str) -> Entry {
     let drift = id == "fig4.31";
     Entry {
         id,
@@ -97,13 +101,11 @@ fn run_fe(
     dt: f64,
     t_end: f64,
 ) -> Result<(f64, f64, FeHistory), ValidationError> {
-    let mut m = pier.build(model).map_err(err)?;
-    let h: FeHistory = m
-        .run(
-            Box::new(PathSeries::new(gm.dt(), gm.accelerations().to_vec(), 1.0)?),
-            &TransientOptions::new(dt, t_end),
-        )
-        .map_err(err)?;
+    let mut m = pier.build(model)?;
+    let h: FeHistory = m.run(
+        Box::new(PathSeries::new(gm.dt(), gm.accelerations().to_vec(), 1.0)?),
+        &TransientOptions::new(dt, t_end),
+    )?;
     let u = peak(
         h.u_top
             .iter()
@@ -133,18 +135,18 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
     };
     let pier = RockingPier::chen2017();
     let alpha = (pier.b / pier.height).atan();
-    let col = pier.analytical().map_err(err)?;
+    let col = pier.analytical()?;
     let mut ro = RockingOptions::new(t_end).with_record_breakpoints(&gm);
     ro.output_dt = 1e-3;
-    let an = rock_flexible(&col, ImpactMechanism::FullContact, &gm, &ro).map_err(err)?;
-    let vel = rock_flexible_by(&col, ImpactLaw::VerticalEnergyLost, &gm, &ro).map_err(err)?;
+    let an = rock_flexible(&col, ImpactMechanism::FullContact, &gm, &ro)?;
+    let vel = rock_flexible_by(&col, ImpactLaw::VerticalEnergyLost, &gm, &ro)?;
     let an_theta = peak(an.y.iter().map(|y| y[0]));
     let an_u = peak(an.y.iter().map(|y| y[2]));
     let an_theta_of: Vec<f64> = an.y.iter().map(|y| y[0]).collect();
     let an_first = first_excursion(&an.t, &an_theta_of, 1e-4 * alpha)
-        .ok_or_else(|| err("the analytical pier never uplifts"))?;
+        .ok_or_else(|| ValidationError::Other("the analytical pier never uplifts".into()))?;
 
-    let soil = HalfSpace::new(2.5, 1000.0, 0.3).map_err(err)?;
+    let soil = HalfSpace::new(2.5, 1000.0, 0.3)?;
     let models = [
         ("SM", PierModel::Sm),
         ("DRB", PierModel::Drb),
@@ -272,7 +274,7 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
                 ),
                 ("Eq. 4.25", ImpactLaw::VerticalEnergyLost),
             ] {
-                let r = rock_flexible_by(&col, law, &gm_s, &ro).map_err(err)?;
+                let r = rock_flexible_by(&col, law, &gm_s, &ro)?;
                 sensitivity.push(json!({"record_scale": record_scale, "impact_law": law_name,
                     "peak_theta_over_alpha": r.peak_over_alpha(),
                     "peak_drift_mm": 1e3 * peak(r.y.iter().map(|y| y[2]))}));

@@ -16,15 +16,16 @@ use seisfe::elements::{ImpactPhase, ImpactRockingParams};
 use seisfe::motions::G;
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig4.33",
         title:
             "Impact force shape of Eq. 4.32-4.33 for varying r, E_ini, n, Cp (element force law)",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 /// `erf(2.576 / √2)` (Python `math.erf`): the two-sided 99 % interval of the Gaussian

@@ -10,18 +10,15 @@ use seisfe::motions::G;
 use seisfe::rocking::fe::{ImpactRockingColumn, ImpactRockingOde, TransientOptions};
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig4.36",
         title: "Zero-length impact rocking element: FE column-foundation vs its ODE, Type-A pulse 0.4514 g, T = 1 s",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
-}
-
-fn other(e: impl std::fmt::Display) -> ValidationError {
-    ValidationError::Other(e.to_string())
+    }]
 }
 
 /// The column of Section 4.3.3: b = 1.7 m, h = 6.8 m, m_r = 10 kg, m_b = 0,
@@ -46,9 +43,8 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let (ap, tp) = (0.4514 * G, 1.0);
     let t_end = if opts.quick { 5.0 } else { 10.0 };
     let dts: &[f64] = if opts.quick { &[1e-3] } else { &[1e-3, 1e-4] };
-    let ode = ImpactRockingOde::from_column(&column)
-        .solve(&TypeA::new(ap, tp)?, t_end, 1e-3, &[tp])
-        .map_err(other)?;
+    let ode =
+        ImpactRockingOde::from_column(&column).solve(&TypeA::new(ap, tp)?, t_end, 1e-3, &[tp])?;
     let alpha = (params.b / params.h).atan();
     let peak = ode.theta.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let mut checks = Vec::new();
@@ -68,13 +64,11 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             .collect(),
     );
     for &dt in dts {
-        let mut model = column.build().map_err(other)?;
-        let h = model
-            .run(
-                Box::new(TrigSeries::new(0.0, tp, tp, ap)?),
-                &TransientOptions::new(dt, t_end),
-            )
-            .map_err(other)?;
+        let mut model = column.build()?;
+        let h = model.run(
+            Box::new(TrigSeries::new(0.0, tp, tp, ap)?),
+            &TransientOptions::new(dt, t_end),
+        )?;
         let stride = (1e-3 / dt).round() as usize;
         let fe: Vec<f64> = h.theta.iter().step_by(stride).copied().collect();
         let diff = fe

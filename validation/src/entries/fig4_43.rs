@@ -10,7 +10,6 @@
 //! overturn get the dissertation's 315 mm restrainer bound, runs that never uplift have no
 //! (positive) demand and are left out of the fit. Status `substitute`.
 
-use super::eq4_10::err;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::motions::data::data_path;
@@ -26,7 +25,12 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::sync::OnceLock;
 
-pub(super) fn entry() -> Entry {
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![entry(), entry_cdf()]
+}
+
+fn entry() -> Entry {
     Entry {
         id: "fig4.43",
         title: "PSDM of the 3D rocking podium: slab displacement vs PGA and PGV (Eq. 4.43-4.44)",
@@ -36,7 +40,7 @@ pub(super) fn entry() -> Entry {
     }
 }
 
-pub(super) fn entry_cdf() -> Entry {
+fn entry_cdf() -> Entry {
     Entry {
         id: "fig4.44",
         title: "CDFs of the podium demand: simulated, PSDM-resampled, dissertation's Table A.1",
@@ -138,7 +142,7 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
         records.clone()
     };
     // one motion per record (and companion) at the common dt; each run scales its pair
-    let mut motions = MotionSet::new(DT).map_err(err)?;
+    let mut motions = MotionSet::new(DT)?;
     let mut runs: Vec<(String, f64, f64, f64, PodiumSpec)> = Vec::new();
     let uplift = seisfe::motions::G * (B / H);
     let podium = podium()?;
@@ -148,11 +152,8 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
         let mate = companion(name, &read_names)
             .and_then(|m| all.iter().find(|(n, _)| n == m))
             .map(|(_, g)| g);
-        let x = motions.add_record(gm).map_err(err)?;
-        let y = mate
-            .map(|g| motions.add_record(g))
-            .transpose()
-            .map_err(err)?;
+        let x = motions.add_record(gm)?;
+        let y = mate.map(|g| motions.add_record(g)).transpose()?;
         t_end = t_end.max(gm.duration().max(mate.map_or(0.0, |g| g.duration())));
         let peak = gm.pga().max(mate.map_or(0.0, |g| g.pga()));
         let pgv = gm.pgv().max(mate.map_or(0.0, |g| g.pgv()));
@@ -182,9 +183,7 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
         .is_terminal()
         .then(|| control.progress_bar("fig4.43 podiums"));
     let start = std::time::Instant::now();
-    let peaks = PodiumEnsemble::new(&specs, motions, options)
-        .and_then(|e| e.run(&cpu))
-        .map_err(err)?;
+    let peaks = PodiumEnsemble::new(&specs, motions, options).and_then(|e| e.run(&cpu))?;
     let seconds = start.elapsed().as_secs_f64();
     if let Some(b) = bar {
         b.finish();
@@ -215,7 +214,7 @@ fn build_suite(quick: bool) -> Result<Suite, ValidationError> {
 }
 
 fn podium() -> Result<Podium, ValidationError> {
-    Podium::new(B, H, GAMMA).map_err(err)
+    Ok(Podium::new(B, H, GAMMA)?)
 }
 
 /// The suite of a form, run once per process and shared by fig4.43 and fig4.44.
@@ -250,8 +249,8 @@ fn fit_checks(
     sd: &[f64],
     checks: &mut Vec<Check>,
 ) -> Result<(DemandModel, serde_json::Value), ValidationError> {
-    let fit = fit_demand_model(im, sd).map_err(err)?;
-    let boot = bootstrap_demand_model(im, sd, RESAMPLES, 2019).map_err(err)?;
+    let fit = fit_demand_model(im, sd)?;
+    let boot = bootstrap_demand_model(im, sd, RESAMPLES, 2019)?;
     checks.push(Check::at_most(
         format!("{label}: exponent b > 0 (demand grows with intensity): -b"),
         -fit.b,
@@ -423,7 +422,7 @@ fn run_cdf(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     // compared over the runs that rocked and stayed up; the all-runs distance is reported.
     let all_distance = {
         let (im, sd) = pairs(&s.samples, |x| x.pga_g);
-        let fit = fit_demand_model(&im, &sd).map_err(err)?;
+        let fit = fit_demand_model(&im, &sd)?;
         let mut rng = SplitMix64::new(44);
         let predicted: Vec<f64> = im
             .iter()
@@ -438,7 +437,7 @@ fn run_cdf(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         .cloned()
         .collect();
     let (im, sd) = pairs(&rocked, |x| x.pga_g);
-    let fit = fit_demand_model(&im, &sd).map_err(err)?;
+    let fit = fit_demand_model(&im, &sd)?;
     // the PSDM prediction: at each run's PGA, the median times exp(sigma z), |z| <= 2
     let mut rng = SplitMix64::new(44);
     let predicted: Vec<f64> = im

@@ -20,17 +20,22 @@
 //! record (tabulated). The rigid quick form takes about 8 s (the augmented DRB at 0.5 ms);
 //! the flexible quick form covers the first 12 s.
 
-use super::fig5_6::{inputs, onset_check, peak_check, peak_checks, row};
-use super::fig5_wall::{
-    augmented_dt, block, fe_line, housner, housner_line, pair_entry, record, vs_housner, Model,
-    Run, Wall, E_F,
+use super::common::{
+    fe_line, housner_line, inputs, onset_check, pair_entry, peak_check, peak_checks, row,
+    vs_housner,
 };
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot};
+use seisfe::models::rocking_wall::{augmented_dt, block, housner, record, Model, Run, Wall, E_F};
 use serde_json::json;
 
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    ["fig5.11", "fig5.12"].map(entry).into()
+}
+
 /// The entry of `fig5.11` (rigid) or `fig5.12` (flexible).
-pub(super) fn entry(id: &'static str) -> Entry {
+fn entry(id: &'static str) -> Entry {
     pair_entry(
         id,
         (

@@ -30,13 +30,14 @@
 //! one-step spikes): 20 activations, 7 reaching `θ = 0`, peak 0.727 α, mean half cycle
 //! 3.29 s (longer than rigid, as the text says), mean impact peak 0.85 of the rigid one's.
 
-use super::fig5_6::{inputs, onset_check, peak_check, row};
-use super::fig5_wall::{
-    block, fe_line, half_sizes, housner, housner_line, pair_entry, record, vs_housner, Model, Run,
-    Wall,
+use super::common::{
+    fe_line, housner_line, inputs, onset_check, pair_entry, peak_check, row, vs_housner,
 };
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot};
+use seisfe::models::rocking_wall::{
+    block, half_sizes, housner, mass, record, Model, Run, Wall, G_IN,
+};
 use seisfe::rocking::fe::FeHistory;
 use serde_json::json;
 
@@ -51,8 +52,13 @@ const THETADOT_MIN_SENSITIVITY: f64 = 0.1;
 /// under average acceleration: 8.8 % of the analytical peak with `γ = 0.6`, 88 % with 1).
 const GAMMA: f64 = 1.0;
 
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    ["fig5.14", "fig5.15"].map(entry).into()
+}
+
 /// The entry of `fig5.14` (rigid) or `fig5.15` (flexible).
-pub(super) fn entry(id: &'static str) -> Entry {
+fn entry(id: &'static str) -> Entry {
     pair_entry(
         id,
         (
@@ -191,7 +197,7 @@ fn compare(id: &str, o: &RunOptions) -> Result<Outcome, ValidationError> {
         "time (s)",
         "theta / alpha; impact force / W",
     );
-    let weight = super::fig5_wall::mass() * super::fig5_wall::G_IN;
+    let weight = mass() * G_IN;
     let force_line = |plot: Plot, label: &str, h: &FeHistory| {
         let f = impact_forces(h);
         let right =

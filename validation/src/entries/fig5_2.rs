@@ -2,28 +2,30 @@
 //! with fiber beam-columns, against OpenSees's run of the same model
 //! (`reference/fiber_cyclic`, README section 4): 3 forceBeamColumn (Lobatto 5) and
 //! 6 dispBeamColumn (Lobatto 5), Concrete02 + Steel02 fibers, Corotational, axial load then
-//! the cyclic drift protocol of [`fiber_wall`](crate::cases::fiber_wall).
+//! the cyclic drift protocol of [`fiber_wall`](seisfe::models::fiber_wall).
 //!
 //! The dissertation compares OpenSees with the PW1 test data, which we do not have; the
 //! entry therefore compares seisfe with OpenSees on the reference's inputs (status
 //! `substitute`). Checks per variant: base shear at every step within 2 % of OpenSees's peak
 //! base shear, the peak of every half cycle within 1 %, the same displacement protocol.
 
-use crate::cases::fiber_wall::{self, Variant};
+use crate::reference;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::materials::FiberSection2d;
+use seisfe::models::fiber_wall::{self, Variant};
 use seisfe::prelude::UniaxialMaterial;
 use serde_json::json;
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "fig5.2",
         title: "Cyclic response of the PW1-type RC wall, fiber force/disp beam-columns vs OpenSees",
         status: Status::Substitute,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 /// Initial `[EA, EI]` of a fiber section, summed over its fibers about the area centroid.
@@ -36,7 +38,7 @@ fn initial_stiffness(s: &FiberSection2d) -> [f64; 2] {
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
-    let sec = fiber_wall::section()?;
+    let sec = reference::fiber_cyclic_section()?;
     let rebuilt = fiber_wall::section_from_patches()?;
     let mut checks = Vec::new();
     // the fiber layout of model.py rebuilt with patches reproduces the reference's fiber list
@@ -77,7 +79,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let mut tables = serde_json::Map::new();
     for variant in [Variant::Force, Variant::Disp] {
         let name = variant.name();
-        let reference = fiber_wall::reference_history(variant)?;
+        let reference = reference::fiber_cyclic_reference(variant)?;
         let run = fiber_wall::run(variant, &sec, steps)?;
         let n = run.rows.len().min(reference.len());
         checks.push(Check::abs(
@@ -139,7 +141,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "reference": "reference/fiber_cyclic (OpenSees 3.7.1, model.py)",
             "units": "kip, in",
             "wall": "120 x 6 in, 144 in tall, cantilever",
-            "section": fiber_wall::FIBERS,
+            "section": reference::FIBERS,
             "materials": "Concrete02 confined (-7.5, -0.00372, -1.5, -0.0186, 0.1, 0.5, 416.667), unconfined (-5.0, -0.00248, -1.0, -0.00496, 0.1, 0.5, 416.667); Steel02 #11 (70, 29000, 0.01, 18, 0.925, 0.15), #5 (65, 29000, 0.01, 15, 0.925, 0.15) (Tables 5.1-5.2)",
             "elements": "force: 3 forceBeamColumn Lobatto 5; disp: 6 dispBeamColumn Lobatto 5; Corotational",
             "axial_load_kip": fiber_wall::P_AX,

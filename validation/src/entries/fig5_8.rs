@@ -14,18 +14,21 @@
 //! take about a second (quick form = full form); Fig. 5.10 covers the first 24 s (the
 //! analytical peak is at 22.6 s), 12 s in the quick form.
 
-use super::fig5_6::{inputs, onset_check, peak_checks, row};
-use super::fig5_wall::{
-    block, fe_line, housner, housner_line, record, vs_housner, Model, Run, Wall, E_F,
-};
+use super::common::{fe_line, housner_line, inputs, onset_check, peak_checks, row, vs_housner};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::rocking_wall::{block, housner, record, Model, Run, Wall, E_F};
 use seisfe::rocking::fe::Scheme;
 use serde_json::json;
 
+/// The entries of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    ["fig5.8", "fig5.9", "fig5.10"].map(entry).into()
+}
+
 /// The entry of `fig5.8`, `fig5.9` or `fig5.10`.
-pub(super) fn entry(id: &'static str) -> Entry {
-    let (title, run): (&'static str, super::fig5_wall::RunFn) = match id {
+fn entry(id: &'static str) -> Entry {
+    let (title, run): (&'static str, super::common::RunFn) = match id {
         "fig5.8" => (
             "DRB of the rigid 9-story rocking wall, Newmark dt 5 ms, E_f 30e5/30e7/30e9, vs analytical block",
             run8,

@@ -1,5 +1,6 @@
 //! The entries, one file per figure or table.
 
+mod common;
 mod eq4_10;
 mod fig2_10;
 mod fig2_2;
@@ -23,7 +24,6 @@ mod fig5_2;
 mod fig5_4;
 mod fig5_6;
 mod fig5_8;
-mod fig5_wall;
 mod table2_3;
 mod table2_4;
 mod table3_1;
@@ -33,50 +33,35 @@ use crate::registry::Entry;
 
 /// Every entry, in dissertation order.
 pub fn all() -> Vec<Entry> {
-    vec![
-        fig2_2::entry(),
-        fig2_4::entry_a(),
-        fig2_4::entry_b(),
-        fig2_4::entry_c(),
-        fig2_4::entry_d(),
-        table2_3::entry(),
-        fig2_9::entry(),
-        table2_4::entry(),
-        fig2_10::entry_10(),
-        fig2_10::entry_11(),
-        fig2_10::entry_12(),
-        fig2_10::entry_13(),
-        table3_1::entry(),
-        table3_2::entry(),
-        fig3_10::entry(),
-        fig3_11::entry(),
-        eq4_10::entry(),
-        fig4_13::entry(),
-        fig4_15::entry(),
-        fig4_16::entry(),
-        fig4_19::entry("fig4.19"),
-        fig4_19::entry("fig4.20"),
-        fig4_19::entry("fig4.21"),
-        fig4_19::entry("fig4.22"),
-        fig4_19::entry("fig4.24"),
-        fig4_19::entry("fig4.25"),
-        fig4_29::entry(),
-        fig4_30::entry("fig4.30"),
-        fig4_30::entry("fig4.31"),
-        fig4_33::entry(),
-        fig4_36::entry(),
-        fig4_43::entry(),
-        fig4_43::entry_cdf(),
-        fig5_2::entry(),
-        fig5_4::entry(),
-        fig5_6::entry("fig5.6"),
-        fig5_6::entry("fig5.7"),
-        fig5_8::entry("fig5.8"),
-        fig5_8::entry("fig5.9"),
-        fig5_8::entry("fig5.10"),
-        fig5_11::entry("fig5.11"),
-        fig5_11::entry("fig5.12"),
-        fig5_14::entry("fig5.14"),
-        fig5_14::entry("fig5.15"),
+    [
+        fig2_2::entries(),
+        fig2_4::entries(),
+        table2_3::entries(),
+        fig2_9::entries(),
+        table2_4::entries(),
+        fig2_10::entries(),
+        table3_1::entries(),
+        table3_2::entries(),
+        fig3_10::entries(),
+        fig3_11::entries(),
+        eq4_10::entries(),
+        fig4_13::entries(),
+        fig4_15::entries(),
+        fig4_16::entries(),
+        fig4_19::entries(),
+        fig4_29::entries(),
+        fig4_30::entries(),
+        fig4_33::entries(),
+        fig4_36::entries(),
+        fig4_43::entries(),
+        fig5_2::entries(),
+        fig5_4::entries(),
+        fig5_6::entries(),
+        fig5_8::entries(),
+        fig5_11::entries(),
+        fig5_14::entries(),
     ]
+    .into_iter()
+    .flatten()
+    .collect()
 }

@@ -2,6 +2,7 @@
 //! uncontrolled and with nonlinear viscous dampers, against OpenSees's runs of the same model
 //! (`reference/shear8_e05230`, `reference/shear8`) and the dissertation's columns.
 
+use super::common::{PASSIVE_ACC, PASSIVE_DRIFT};
 use crate::reference;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
@@ -24,18 +25,16 @@ const SMC_ACC: [f64; 8] = [3.83, 3.93, 3.10, 3.25, 3.27, 3.25, 3.25, 3.25];
 const SMC_ALPHA: f64 = 0.9;
 /// Table 2.3 columns (2), (3), (6), (7) as printed.
 const UNCONTROLLED_DRIFT: [f64; 8] = [4.77, 3.66, 3.17, 2.08, 2.41, 4.14, 3.46, 1.80];
-pub(super) const PASSIVE_DRIFT: [f64; 8] = [2.33, 2.11, 2.08, 1.87, 1.68, 1.46, 1.11, 0.55];
 const UNCONTROLLED_ACC: [f64; 8] = [6.39, 4.88, 4.56, 4.79, 5.64, 7.35, 5.91, 8.02];
-pub(super) const PASSIVE_ACC: [f64; 8] = [2.88, 2.55, 2.73, 3.01, 3.35, 3.74, 4.11, 4.29];
-
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "table2.3",
         title: "8-story shear building: uncontrolled, passive dampers, LQR and SMC inside the FE integration",
         status: Status::Exact,
         quick_in_tests: true,
         run,
-    }
+    }]
 }
 
 /// Peaks of one time-history run.
@@ -304,7 +303,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "test": "NormDispIncr 1e-10, 50",
             "dampers": "Viscous(c, 0.5) per story; the table's passive column behaves as c = 5 MN(s/m)^0.5 (both readings shown)",
             "active": "one actuator per story (H = T_s^T), controller inside the alpha-OS (alpha = 0) of the FE model at the record dt: LQR folded into the effective mass (Eq. 2.34), SMC device form (Eq. 2.40) measured at the predictor (Section 2.5.2)",
-            "lqr_weights": format!("Q = I (m, m/s), R = {:e} I (kN^-2): identity weights read literally in kN, m, s give a negligible gain (peak force < 1 kN)", crate::cases::shear8_control::LQR_R_SCALE),
+            "lqr_weights": format!("Q = I (m, m/s), R = {:e} I (kN^-2): identity weights read literally in kN, m, s give a negligible gain (peak force < 1 kN)", seisfe::models::shear8_control::LQR_R_SCALE),
             "smc": "Q = I, alpha* = 0.9, u_max = 8500 kN, delta = 1e6",
         }),
         checks,
@@ -323,7 +322,7 @@ fn active_columns(
     dt: f64,
     quick: bool,
 ) -> Result<(), ValidationError> {
-    use crate::cases::shear8_control::{peaks, record, run_fe, Active, Stories};
+    use seisfe::models::shear8_control::{peaks, record, run_fe, Active, Stories};
     let motion = record()?;
     let steps = (motion.duration() / dt).round() as usize;
     let mut out = Vec::new();
@@ -401,7 +400,7 @@ fn smc_sensitivity(
     dt: f64,
     steps: usize,
 ) -> Result<serde_json::Value, ValidationError> {
-    use crate::cases::shear8_control::{
+    use seisfe::models::shear8_control::{
         accel_with_lagged_control, peaks, run_fe_with, smc, state_space, NormSaturated, Stories,
     };
     use seisfe_control::{ControlForm, Controller};

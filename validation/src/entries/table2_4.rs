@@ -16,172 +16,32 @@
 //! (`table_over_ours_scaled`): the control-force histories differ (the LQR weight scale is
 //! not stated in the text, see `LQR_R_SCALE`) and the text does not state its `W(t)`.
 
-use super::table2_3::{PASSIVE_ACC, PASSIVE_DRIFT};
-use crate::cases::shear8_control::{peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT};
+use super::common::{
+    average, damper_scale, mn, noniterative, noniterative_story, GENETIC_ROW, SMC_ROW,
+};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
-use faer::Mat;
-use seisfe::motions::GroundMotion;
-use seisfe_control::{EquivalentAverage, NoniterativeDesign, ShearBuilding};
+use seisfe::models::shear8_control::{
+    peaks, record, run_fe, Active, History, Stories, STORY_HEIGHT,
+};
 use serde_json::json;
 
 /// Table 2.4 as printed (MN(s/m)^0.5).
 pub(super) const LC_ROW: [f64; 8] = [5.5, 5.8, 5.0, 4.4, 2.9, 1.7, 1.0, 0.6];
-/// Table 2.4, passive control SMC.
-pub(super) const SMC_ROW: [f64; 8] = [13.3, 9.6, 5.1, 8.5, 9.9, 8.9, 7.7, 5.4];
-/// Table 2.4, hybrid genetic (Xie et al. 2018).
-pub(super) const GENETIC_ROW: [f64; 8] = [12.4, 9.7, 7.9, 7.1, 6.5, 6.4, 8.3, 8.0];
-/// Upper bound of `c_d` (kN (s/m)^0.5).
-const C_MAX: f64 = 50_000.0;
-/// The passive case of Table 2.3: `c_d = 20 MN(s/m)^0.5` per story, as printed.
-const TABLE_2_3_C: f64 = 20_000.0;
-
-/// The factor between the dissertation's damper coefficients and ours (`c_ours =
-/// c_printed / factor`).
-#[derive(Clone, Copy, Debug)]
-pub(super) struct DamperScale {
-    /// `c_printed / c_ours`.
-    pub factor: f64,
-    /// RMS relative misfit of the peak drifts and accelerations of the passive run with
-    /// `20 MN / factor` per story against Table 2.3 columns (3) and (7).
-    pub misfit: f64,
-}
-
-/// RMS relative misfit of the passive run with `c` per story against Table 2.3 (3), (7).
-fn table_2_3_misfit(motion: &GroundMotion, c: f64) -> Result<f64, ValidationError> {
-    let dt = motion.dt();
-    let steps = (motion.duration() / dt).round() as usize;
-    let h = run_fe(
-        motion,
-        dt,
-        steps,
-        &Stories::nominal(),
-        None,
-        Some((&[c; 8], 0.5)),
-    )?;
-    let drift_cm = peaks(&h.drift)
-        .iter()
-        .map(|d| 100.0 * d)
-        .collect::<Vec<_>>();
-    let sq = |ours: &[f64], table: &[f64]| -> f64 {
-        ours.iter()
-            .zip(table)
-            .map(|(o, t)| ((o - t) / t).powi(2))
-            .sum()
-    };
-    let total = sq(&drift_cm, &PASSIVE_DRIFT) + sq(&peaks(&h.acc), &PASSIVE_ACC);
-    Ok((total / 16.0).sqrt())
-}
-
-/// The dissertation's damper-coefficient scale, fitted to its own passive case: the factor
-/// `f` in `[1, 8]` for which dampers `20 MN(s/m)^0.5 / f` per story reproduce the peak
-/// drifts and accelerations of Table 2.3 columns (3) and (7) best (least RMS relative
-/// misfit, golden-section search to `0.01` in `f`). Independent of Table 2.4.
-pub(super) fn damper_scale(motion: &GroundMotion) -> Result<DamperScale, ValidationError> {
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let misfit = |f: f64| table_2_3_misfit(motion, TABLE_2_3_C / f);
-    let (mut a, mut b) = (1.0f64, 8.0f64);
-    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
-    let (mut f1, mut f2) = (misfit(x1)?, misfit(x2)?);
-    while b - a > 0.01 {
-        if f1 < f2 {
-            (b, x2, f2) = (x2, x1, f1);
-            x1 = b - g * (b - a);
-            f1 = misfit(x1)?;
-        } else {
-            (a, x1, f1) = (x1, x2, f2);
-            x2 = a + g * (b - a);
-            f2 = misfit(x2)?;
-        }
-    }
-    let factor = 0.5 * (a + b);
-    Ok(DamperScale {
-        factor,
-        misfit: misfit(factor)?,
-    })
-}
-
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "table2.4",
         title: "Optimal damper coefficients from LQR and SMC (noniterative and equivalent-average), passive responses, 10 % disturbance",
         status: Status::Exact,
         quick_in_tests: false,
         run,
-    }
-}
-
-fn other(e: impl std::fmt::Display) -> ValidationError {
-    ValidationError::Other(e.to_string())
-}
-
-fn design_problem() -> Result<NoniterativeDesign, ValidationError> {
-    let bld = ShearBuilding::table_2_2();
-    let t_d = bld.drift_matrix();
-    let h = t_d.transpose().to_owned();
-    // beta = 1 (no weakening): no T_s columns, Err = -H U - F_d
-    let t_s = Mat::<f64>::zeros(bld.n(), 0);
-    NoniterativeDesign::new(h.as_ref(), t_s.as_ref(), t_d.as_ref(), 0.5).map_err(other)
-}
-
-/// The noniterative design (Eq. 2.41-2.49, `beta = 1`, `W = I`) from an active run, with
-/// the error in DOF space (Eq. 2.41 as printed: `H = T_s^T` maps the story actuators to
-/// the floors, the damper forces enter as `T_d^T f_d`).
-pub(super) fn noniterative(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
-    let mut d = design_problem()?;
-    let last = h.t.len() - 1;
-    for k in 0..=last {
-        let w = if k == 0 || k == last { dt / 2.0 } else { dt };
-        d.add_sample(w, &h.control[k], &[], &h.vel[k], None)
-            .map_err(other)?;
-    }
-    Ok(d.solve((&[], &[]), (&[0.0; 8], &[C_MAX; 8]))
-        .map_err(other)?
-        .c_d)
-}
-
-/// The same design with the error in story (actuator) space, `Err = -U - diag(c_d) |v_s|^a
-/// sgn v_s` over the story velocities `v_s = T_d x'` (`H = T_d = I`): each damper fitted
-/// to its own story's actuator force.
-pub(super) fn noniterative_story(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
-    let eye = Mat::<f64>::identity(8, 8);
-    let t_s = Mat::<f64>::zeros(8, 0);
-    let mut d =
-        NoniterativeDesign::new(eye.as_ref(), t_s.as_ref(), eye.as_ref(), 0.5).map_err(other)?;
-    let t_d = ShearBuilding::table_2_2().drift_matrix();
-    let last = h.t.len() - 1;
-    for k in 0..=last {
-        let w = if k == 0 || k == last { dt / 2.0 } else { dt };
-        let v: Vec<f64> = (0..8)
-            .map(|i| (0..8).map(|j| t_d[(i, j)] * h.vel[k][j]).sum())
-            .collect();
-        d.add_sample(w, &h.control[k], &[], &v, None)
-            .map_err(other)?;
-    }
-    Ok(d.solve((&[], &[]), (&[0.0; 8], &[C_MAX; 8]))
-        .map_err(other)?
-        .c_d)
-}
-
-/// The equivalent-average design (Eq. 2.50-2.51) over `window` (s).
-pub(super) fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, ValidationError> {
-    let d = design_problem()?;
-    let mut avg = EquivalentAverage::new(8, window).map_err(other)?;
-    for k in 0..h.t.len() {
-        avg.add_sample(&d, h.t[k], &h.control[k], &[], &h.vel[k])
-            .map_err(other)?;
-    }
-    avg.solve(&[0.0; 8], &[C_MAX; 8]).map_err(other)
+    }]
 }
 
 /// `table[i] / (ours[i] in MN)` per story.
 fn ratio(table: &[f64], ours: &[f64]) -> Vec<f64> {
     table.iter().zip(mn(ours)).map(|(t, o)| t / o).collect()
-}
-
-/// kN (s/m)^0.5 to MN (s/m)^0.5.
-pub(super) fn mn(c: &[f64]) -> Vec<f64> {
-    c.iter().map(|x| x / 1000.0).collect()
 }
 
 fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
@@ -335,7 +195,7 @@ fn run(_opts: &RunOptions) -> Result<Outcome, ValidationError> {
     ));
     Ok(Outcome {
         inputs: json!({
-            "record": crate::cases::shear8_control::RECORD,
+            "record": seisfe::models::shear8_control::RECORD,
             "dt": dt,
             "dampers": "Viscous(c_d, 0.5) per story, c_d in [0, 50] MN(s/m)^0.5, beta = 1",
             "weights": "W = I, trapezoidal in time",
@@ -382,7 +242,10 @@ mod tests {
     #[test]
     fn designs_recover_the_dampers_that_generated_the_forces() {
         let Ok(motion) = record() else {
-            println!("{} missing: skipped", crate::cases::shear8_control::RECORD);
+            println!(
+                "{} missing: skipped",
+                seisfe::models::shear8_control::RECORD
+            );
             return;
         };
         let dt = motion.dt();

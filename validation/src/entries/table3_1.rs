@@ -1,14 +1,14 @@
 //! Table 3.1 (and Figure 3.7): the substitute two-span isolated bridge
-//! ([`crate::cases::bridge2`]) under the Newhall record with amplified abutment motion:
+//! ([`seisfe::models::bridge2`]) under the Newhall record with amplified abutment motion:
 //! uncontrolled, initial passive (fluid dampers), optimal passive (Eq. 3.10-3.11 from
 //! LQR), LQR and SMC; peak bearing displacements per location, deck acceleration at the
 //! bridge center and `J*` (Eq. 3.12), beside the dissertation's columns.
 
-use crate::cases::bridge2::{
-    lqr, model_json, newhall_study, smc, tune, Active, Trial, CASES, DIRECTIONS, LOCATIONS,
-};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::bridge2::{
+    lqr, model_json, newhall_study, smc, tune, Active, Trial, CASES, DIRECTIONS, LOCATIONS,
+};
 use serde_json::json;
 
 /// Table 3.1 as printed: per direction (longitudinal, transverse), per case
@@ -32,14 +32,15 @@ const TABLE_3_1: [[[f64; 5]; 5]; 2] = [
 /// Our case index of each printed column.
 const COLUMNS: [usize; 5] = [0, 1, 2, 4, 5];
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "table3.1",
         title: "Isolated two-span bridge (substitute) under Newhall: uncontrolled, initial passive, optimal passive, LQR, SMC with J*",
         status: Status::Substitute,
         quick_in_tests: false,
         run,
-    }
+    }]
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
@@ -163,7 +164,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         );
     }
     let mut inputs = model_json();
-    inputs["record"] = json!({"transverse": crate::cases::bridge2::RECORDS[0].1, "longitudinal": crate::cases::bridge2::RECORDS[0].2,
+    inputs["record"] = json!({"transverse": seisfe::models::bridge2::RECORDS[0].1, "longitudinal": seisfe::models::bridge2::RECORDS[0].2,
         "duration_s": inp.dt * (inp.samples - 1) as f64, "dt": inp.dt, "substeps": substeps,
         "dominant_frequency_rad_s": inp.omega});
     Ok(Outcome {

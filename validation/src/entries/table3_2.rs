@@ -4,9 +4,9 @@
 //! beside the dissertation's values (whose model has two pier bearings, south and north, and
 //! a skew deck; ours are lumped per location), and the J* of the designs (Eq. 3.12).
 
-use crate::cases::bridge2::{model_json, newhall_study, Bearings, COUNT, DIRECTIONS, LOCATIONS};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
+use seisfe::models::bridge2::{model_json, newhall_study, Bearings, COUNT, DIRECTIONS, LOCATIONS};
 use serde_json::json;
 
 /// Table 3.2 as printed: (location, direction) -> (C_LQRY, K_LQRY, C_SMC, K_SMC), kN s/m, kN/m.
@@ -21,14 +21,15 @@ const TABLE_3_2: [(&str, &str, [f64; 4]); 8] = [
     ("West end", "Longitudinal", [119.0, 2112.0, 147.0, 2990.0]),
 ];
 
-pub(super) fn entry() -> Entry {
-    Entry {
+/// The entry of this module.
+pub(super) fn entries() -> Vec<Entry> {
+    vec![Entry {
         id: "table3.2",
         title: "Optimal passive designs (Eq. 3.10-3.11) identified from LQR and SMC, substitute bridge under Newhall",
         status: Status::Substitute,
         quick_in_tests: false,
         run,
-    }
+    }]
 }
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {

@@ -1,0 +1,410 @@
+//! Helpers that several entries share: the no-motion excitation, comparisons with the analytical rocking block, the passive designs
+//! of Table 2.4 and the checks of the rocking-wall figures. Entries import from here, never
+//! from each other.
+
+use crate::registry::{Entry, RunOptions, ValidationError};
+use crate::report::{Check, Outcome, Plot, Status};
+use faer::Mat;
+use seisfe::kernel::TrigSeries;
+use seisfe::models::rocking_wall::Run;
+use seisfe::models::shear8_control::{peaks, run_fe, History, Stories};
+use seisfe::motions::pulses::TypeA;
+use seisfe::motions::{Excitation, GroundMotion};
+use seisfe::rocking::fe::{FeHistory, SpringModel, TransientOptions};
+use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, RockingResponse};
+use seisfe::rocking::RockingOptions;
+use seisfe_control::{EquivalentAverage, NoniterativeDesign, ShearBuilding};
+use serde_json::json;
+
+// --- excitation ----------------------------------------------------------------------------
+
+/// No ground motion.
+pub(super) struct Quiet;
+
+impl Excitation for Quiet {
+    fn accel(&self, _t: f64) -> f64 {
+        0.0
+    }
+}
+
+// --- the spring model against the analytical block ---------------------------------------
+
+/// The SM of a block and the analytical (Housner) block under the same Type-A pulse.
+pub(super) struct SmVsHousner {
+    /// The block.
+    pub block: RigidBlock,
+    /// Its spring model.
+    pub sm: SpringModel,
+    /// The SM's history.
+    pub fe: FeHistory,
+    /// The analytical response.
+    pub housner: RockingResponse,
+}
+
+/// Runs the SM (Newmark, step `dt`) of the block of half-width `b`, half-height `h` and mass
+/// `mass`, and the analytical block, under the Type-A pulse `ap`, `tp` for `t_end` seconds.
+pub(super) fn sm_vs_housner(
+    b: f64,
+    h: f64,
+    mass: f64,
+    ap: f64,
+    tp: f64,
+    dt: f64,
+    t_end: f64,
+) -> Result<SmVsHousner, ValidationError> {
+    let block = RigidBlock::new(b, h)?;
+    let sm = SpringModel::new(block, mass)?;
+    let mut model = sm.build()?;
+    let fe = model.run(
+        Box::new(TrigSeries::new(0.0, tp, tp, ap)?),
+        &TransientOptions::new(dt, t_end),
+    )?;
+    let pulse = TypeA::new(ap, tp)?;
+    let housner = rock(
+        &block,
+        &pulse,
+        &BlockState::at_rest(0.0),
+        &RockingOptions::new(t_end).with_breakpoints(&[tp]),
+    )?;
+    Ok(SmVsHousner {
+        block,
+        sm,
+        fe,
+        housner,
+    })
+}
+
+// --- the passive designs of Table 2.4 ------------------------------------------------------
+
+pub(super) const PASSIVE_DRIFT: [f64; 8] = [2.33, 2.11, 2.08, 1.87, 1.68, 1.46, 1.11, 0.55];
+
+pub(super) const PASSIVE_ACC: [f64; 8] = [2.88, 2.55, 2.73, 3.01, 3.35, 3.74, 4.11, 4.29];
+
+/// Table 2.4, passive control SMC.
+pub(super) const SMC_ROW: [f64; 8] = [13.3, 9.6, 5.1, 8.5, 9.9, 8.9, 7.7, 5.4];
+
+/// Table 2.4, hybrid genetic (Xie et al. 2018).
+pub(super) const GENETIC_ROW: [f64; 8] = [12.4, 9.7, 7.9, 7.1, 6.5, 6.4, 8.3, 8.0];
+
+/// Upper bound of `c_d` (kN (s/m)^0.5).
+const C_MAX: f64 = 50_000.0;
+
+/// The passive case of Table 2.3: `c_d = 20 MN(s/m)^0.5` per story, as printed.
+const TABLE_2_3_C: f64 = 20_000.0;
+
+/// The factor between the dissertation's damper coefficients and ours (`c_ours =
+/// c_printed / factor`).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct DamperScale {
+    /// `c_printed / c_ours`.
+    pub factor: f64,
+    /// RMS relative misfit of the peak drifts and accelerations of the passive run with
+    /// `20 MN / factor` per story against Table 2.3 columns (3) and (7).
+    pub misfit: f64,
+}
+
+/// RMS relative misfit of the passive run with `c` per story against Table 2.3 (3), (7).
+fn table_2_3_misfit(motion: &GroundMotion, c: f64) -> Result<f64, ValidationError> {
+    let dt = motion.dt();
+    let steps = (motion.duration() / dt).round() as usize;
+    let h = run_fe(
+        motion,
+        dt,
+        steps,
+        &Stories::nominal(),
+        None,
+        Some((&[c; 8], 0.5)),
+    )?;
+    let drift_cm = peaks(&h.drift)
+        .iter()
+        .map(|d| 100.0 * d)
+        .collect::<Vec<_>>();
+    let sq = |ours: &[f64], table: &[f64]| -> f64 {
+        ours.iter()
+            .zip(table)
+            .map(|(o, t)| ((o - t) / t).powi(2))
+            .sum()
+    };
+    let total = sq(&drift_cm, &PASSIVE_DRIFT) + sq(&peaks(&h.acc), &PASSIVE_ACC);
+    Ok((total / 16.0).sqrt())
+}
+
+/// The dissertation's damper-coefficient scale, fitted to its own passive case: the factor
+/// `f` in `[1, 8]` for which dampers `20 MN(s/m)^0.5 / f` per story reproduce the peak
+/// drifts and accelerations of Table 2.3 columns (3) and (7) best (least RMS relative
+/// misfit, golden-section search to `0.01` in `f`). Independent of Table 2.4.
+pub(super) fn damper_scale(motion: &GroundMotion) -> Result<DamperScale, ValidationError> {
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let misfit = |f: f64| table_2_3_misfit(motion, TABLE_2_3_C / f);
+    let (mut a, mut b) = (1.0f64, 8.0f64);
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (misfit(x1)?, misfit(x2)?);
+    while b - a > 0.01 {
+        if f1 < f2 {
+            (b, x2, f2) = (x2, x1, f1);
+            x1 = b - g * (b - a);
+            f1 = misfit(x1)?;
+        } else {
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + g * (b - a);
+            f2 = misfit(x2)?;
+        }
+    }
+    let factor = 0.5 * (a + b);
+    Ok(DamperScale {
+        factor,
+        misfit: misfit(factor)?,
+    })
+}
+
+fn design_problem() -> Result<NoniterativeDesign, ValidationError> {
+    let bld = ShearBuilding::table_2_2();
+    let t_d = bld.drift_matrix();
+    let h = t_d.transpose().to_owned();
+    // beta = 1 (no weakening): no T_s columns, Err = -H U - F_d
+    let t_s = Mat::<f64>::zeros(bld.n(), 0);
+    Ok(NoniterativeDesign::new(
+        h.as_ref(),
+        t_s.as_ref(),
+        t_d.as_ref(),
+        0.5,
+    )?)
+}
+
+/// The noniterative design (Eq. 2.41-2.49, `beta = 1`, `W = I`) from an active run, with
+/// the error in DOF space (Eq. 2.41 as printed: `H = T_s^T` maps the story actuators to
+/// the floors, the damper forces enter as `T_d^T f_d`).
+pub(super) fn noniterative(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
+    let mut d = design_problem()?;
+    let last = h.t.len() - 1;
+    for k in 0..=last {
+        let w = if k == 0 || k == last { dt / 2.0 } else { dt };
+        d.add_sample(w, &h.control[k], &[], &h.vel[k], None)?;
+    }
+    Ok(d.solve((&[], &[]), (&[0.0; 8], &[C_MAX; 8]))?.c_d)
+}
+
+/// The same design with the error in story (actuator) space, `Err = -U - diag(c_d) |v_s|^a
+/// sgn v_s` over the story velocities `v_s = T_d x'` (`H = T_d = I`): each damper fitted
+/// to its own story's actuator force.
+pub(super) fn noniterative_story(h: &History, dt: f64) -> Result<Vec<f64>, ValidationError> {
+    let eye = Mat::<f64>::identity(8, 8);
+    let t_s = Mat::<f64>::zeros(8, 0);
+    let mut d = NoniterativeDesign::new(eye.as_ref(), t_s.as_ref(), eye.as_ref(), 0.5)?;
+    let t_d = ShearBuilding::table_2_2().drift_matrix();
+    let last = h.t.len() - 1;
+    for k in 0..=last {
+        let w = if k == 0 || k == last { dt / 2.0 } else { dt };
+        let v: Vec<f64> = (0..8)
+            .map(|i| (0..8).map(|j| t_d[(i, j)] * h.vel[k][j]).sum())
+            .collect();
+        d.add_sample(w, &h.control[k], &[], &v, None)?;
+    }
+    Ok(d.solve((&[], &[]), (&[0.0; 8], &[C_MAX; 8]))?.c_d)
+}
+
+/// The equivalent-average design (Eq. 2.50-2.51) over `window` (s).
+pub(super) fn average(h: &History, window: (f64, f64)) -> Result<Vec<f64>, ValidationError> {
+    let d = design_problem()?;
+    let mut avg = EquivalentAverage::new(8, window)?;
+    for k in 0..h.t.len() {
+        avg.add_sample(&d, h.t[k], &h.control[k], &[], &h.vel[k])?;
+    }
+    Ok(avg.solve(&[0.0; 8], &[C_MAX; 8])?)
+}
+
+/// kN (s/m)^0.5 to MN (s/m)^0.5.
+pub(super) fn mn(c: &[f64]) -> Vec<f64> {
+    c.iter().map(|x| x / 1000.0).collect()
+}
+
+// --- the rocking wall against the analytical block (fig5.6-fig5.15) -----------------------
+
+/// An FE history compared with the analytical block.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct VsHousner {
+    /// FE peak / analytical peak.
+    pub peak_ratio: f64,
+    /// max |θ - θ_H| up to `t_window` / analytical peak.
+    pub window_error: f64,
+    /// The window (s): up to the analytical block's peak.
+    pub t_window: f64,
+    /// max |θ - θ_H| over the whole run / analytical peak.
+    pub whole_error: f64,
+    /// First time `|θ| > 0.1 α`: FE and analytical (s; infinite if never).
+    pub onset: (f64, f64),
+}
+
+/// First time `|θ| > 0.1 α` (infinite if never).
+fn onset(t: &[f64], theta: &[f64], alpha: f64) -> f64 {
+    t.iter()
+        .zip(theta)
+        .find(|(_, x)| x.abs() > 0.1 * alpha)
+        .map_or(f64::INFINITY, |(&t, _)| t)
+}
+
+/// Compares `h` with `an` at the FE steps that coincide with the analytical samples.
+pub(super) fn vs_housner(h: &FeHistory, an: &RockingResponse) -> VsHousner {
+    let (an_peak, t_window) = an.peak();
+    let dt_h = an.t[1] - an.t[0];
+    let pairs: Vec<(f64, f64, f64)> = h
+        .t
+        .iter()
+        .zip(&h.theta)
+        .filter_map(|(&t, &a)| {
+            let k = (t / dt_h).round() as usize;
+            ((t - k as f64 * dt_h).abs() < 1e-9 && k < an.theta.len()).then(|| (t, a, an.theta[k]))
+        })
+        .collect();
+    let error = |upto: f64| {
+        pairs
+            .iter()
+            .filter(|p| p.0 <= upto)
+            .fold(0.0f64, |e, p| e.max((p.1 - p.2).abs()))
+            / an_peak
+    };
+    VsHousner {
+        peak_ratio: h.peak() / an_peak,
+        window_error: error(t_window),
+        t_window,
+        whole_error: error(f64::INFINITY),
+        onset: (
+            onset(&h.t, &h.theta, an.alpha),
+            onset(&an.t, &an.theta, an.alpha),
+        ),
+    }
+}
+
+/// The analytical block's rotation / α, every 20 ms, as a plot line.
+pub(super) fn housner_line(plot: Plot, an: &RockingResponse) -> Plot {
+    let pts =
+        an.t.iter()
+            .zip(&an.theta)
+            .step_by(4)
+            .map(|(&t, &x)| (t, x / an.alpha))
+            .collect();
+    plot.line("analytical rigid block", pts)
+}
+
+/// An FE rotation history / α, every 20 ms, as a plot line.
+pub(super) fn fe_line(plot: Plot, label: &str, h: &FeHistory, alpha: f64) -> Plot {
+    let k = ((0.02 / (h.t[1] - h.t[0])).round() as usize).max(1);
+    let pts =
+        h.t.iter()
+            .zip(&h.theta)
+            .step_by(k)
+            .map(|(&t, &x)| (t, x / alpha))
+            .collect();
+    plot.line(label, pts)
+}
+
+/// An entry's run function.
+pub(super) type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
+
+/// The entry `id` of a rigid / flexible pair of wall figures: `rigid` (its id, title and
+/// run; in the quick tests) when `id` is the rigid one's, else `flexible` (title, run).
+pub(super) fn pair_entry(
+    id: &'static str,
+    rigid: (&'static str, &'static str, RunFn),
+    flexible: (&'static str, RunFn),
+) -> Entry {
+    let (title, run) = if id == rigid.0 {
+        (rigid.1, rigid.2)
+    } else {
+        flexible
+    };
+    Entry {
+        id,
+        title,
+        status: Status::Substitute,
+        quick_in_tests: id == rigid.0,
+        run,
+    }
+}
+
+/// Tolerance of the history up to the analytical peak, relative to the peak.
+pub(super) const WINDOW_TOL: f64 = 0.3;
+
+/// Tolerance of the peak, relative to the analytical peak.
+pub(super) const PEAK_TOL: f64 = 0.15;
+
+/// The onset of rocking: first `|θ| > 0.1 α` within 0.05 s of the analytical block's.
+pub(super) fn onset_check(checks: &mut Vec<Check>, label: &str, c: &VsHousner) {
+    checks.push(Check::abs(
+        format!("{label}: onset of rocking (first |theta| > 0.1 alpha) vs analytical"),
+        c.onset.0,
+        c.onset.1,
+        0.05,
+        "s",
+    ));
+}
+
+/// The history up to the analytical peak ([`WINDOW_TOL`]) and the peak ([`PEAK_TOL`]),
+/// relative to the analytical peak.
+pub(super) fn peak_checks(checks: &mut Vec<Check>, label: &str, c: &VsHousner) {
+    window_check(checks, label, c);
+    peak_check(checks, label, c);
+}
+
+/// The history up to the analytical peak within [`WINDOW_TOL`] of it.
+pub(super) fn window_check(checks: &mut Vec<Check>, label: &str, c: &VsHousner) {
+    checks.push(Check::at_most(
+        format!(
+            "{label}: max |theta - theta_analytical| up to the analytical peak ({:.2} s) / analytical peak",
+            c.t_window
+        ),
+        c.window_error,
+        WINDOW_TOL,
+        "-",
+    ));
+}
+
+/// The peak within [`PEAK_TOL`] of the analytical peak.
+pub(super) fn peak_check(checks: &mut Vec<Check>, label: &str, c: &VsHousner) {
+    checks.push(Check::abs(
+        format!("{label}: peak / analytical peak"),
+        c.peak_ratio,
+        1.0,
+        PEAK_TOL,
+        "-",
+    ));
+}
+
+/// A table row of one run.
+pub(super) fn row(
+    r: &Run,
+    h: &seisfe::rocking::fe::FeHistory,
+    c: &VsHousner,
+    alpha: f64,
+) -> serde_json::Value {
+    json!({
+        "run": r.label(),
+        "peak_over_alpha": h.peak() / alpha,
+        "overturned": h.peak() > alpha,
+        "peak_vs_analytical": c.peak_ratio,
+        "error_up_to_analytical_peak": c.window_error,
+        "onset_s": c.onset.0,
+        "whole_record_error": c.whole_error,
+        "iterations_mean": h.iterations.iter().sum::<usize>() as f64 / (h.iterations.len() - 1).max(1) as f64,
+    })
+}
+
+/// The inputs every wall entry reports.
+pub(super) fn inputs(t_end: f64, quick: bool) -> serde_json::Value {
+    json!({
+        "units": "kip, in, s",
+        "wall": "9 stories x 144 in (108 ft), 240 x 18 in (Fig. 5.3), free-standing, 1 element per story",
+        "rigid": "elastic corotational beams, E_b = 30e7 ksi, A = 4320 in^2, I = 18 x 240^3 / 12 in^4",
+        "flexible": "forceBeamColumn Lobatto 5, Corotational, the fiber + shear-spring section of fig5.4 (Tables 5.1-5.2)",
+        "mass_choice": "240 kip per floor, 2160 kip spread as a uniform block (m/9 per floor node, half at base and roof); g = 9.81 m/s^2 = 386.22 in/s^2",
+        "record": "H-E12140.AT2 (El Centro Array #12, 140) x 5",
+        "analytical": "rigid block 2b x 2h = 240 x 1296 in, Housner impacts r = 1 - 1.5 sin^2 alpha (tan alpha = 0.185)",
+        "sm": "ElasticBilin(My/1e-5, 0, 1e-5) + Viscous(c of Eq. 4.31), dI = 4/3 m R^2 sin^2 alpha",
+        "drb": "101 ENT(E_f) fibers over 240 x 18 in, dI = 1/3 m R^2 sin^2 alpha",
+        "augmented_drb": "DRB (E_f = 30e9) on a massless slab on Gazetas springs/dashpots, rho = 2.5 t/m^3, Vs = 1000 m/s, nu = 0.3 (our choice), dt = 0.5 ms (100 steps per vertical period of the wall on the support)",
+        "impact": "two ZeroLengthImpactRocking (one per pivot), r = 0.9, Cp = 850 k-in/(rad s), thetadot_min = 0.01 (our choice, fig4.36's; 0.1 as sensitivity), m_r = m at h = 648 in (the element's point-mass E_ini), rotational spring My = m g b, dI = 4/3 m b^2, Newmark gamma = 1 (our choice)",
+        "newmark_beta": "(gamma + 1/2)^2 / 4",
+        "duration_s": t_end,
+        "quick": quick,
+    })
+}
