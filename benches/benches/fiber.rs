@@ -5,9 +5,9 @@
 //! state determination of one fiber section.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use seisfe::models::fiber_wall::{self, Variant};
+use seisfe::models::{frame9, frame9_fiber};
 use seisfe::prelude::*;
-use seisfe_validation::cases::fiber_wall::{self, Variant};
-use seisfe_validation::cases::{frame9, frame9_fiber};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -16,10 +16,8 @@ use std::time::Duration;
 const THREADING: [(&str, usize); 2] = [("1_thread", usize::MAX), ("parallel", 0)];
 
 fn wall_cyclic(c: &mut Criterion) {
-    let Ok(sec) = fiber_wall::section() else {
-        eprintln!("fiber_cyclic reference missing: benchmark skipped");
-        return;
-    };
+    // model.py's section (fig5.2 checks it against the reference's fiber list)
+    let sec = fiber_wall::section_from_patches().expect("section");
     let (domain, top) = fiber_wall::build(Variant::Force, &sec).expect("wall");
     let mut g = c.benchmark_group("fiber_cyclic");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
@@ -35,7 +33,8 @@ fn wall_cyclic(c: &mut Criterion) {
 }
 
 fn frame_fiber(c: &mut Criterion) {
-    let Ok(prepared) = frame9_fiber::prepare(1.0) else {
+    let Some(Ok(prepared)) = seisfe_benches::frame9().map(|f| frame9_fiber::prepare(&f, 1.0))
+    else {
         eprintln!("frame_modal_pdelta reference missing: benchmark skipped");
         return;
     };
@@ -56,11 +55,17 @@ fn frame_fiber(c: &mut Criterion) {
 }
 
 fn section(c: &mut Criterion) {
-    let Ok(wall) = fiber_wall::section() else {
+    let wall = fiber_wall::section_from_patches().expect("section");
+    let Some(f) = seisfe_benches::frame9() else {
+        eprintln!("frame_modal_pdelta reference missing: benchmark skipped");
         return;
     };
-    let s = seisfe_validation::reference::json(frame9::SUMMARY).expect("summary");
-    let w = frame9_fiber::w_section(&s, "W14x257").expect("W14x257");
+    let shape = f
+        .columns
+        .iter()
+        .chain(&f.beams)
+        .find(|s| s.name == "W14x257");
+    let w = frame9_fiber::w_section(shape.expect("W14x257")).expect("W14x257");
     let mut g = c.benchmark_group("fiber_section");
     for (name, mut sec, strain) in [
         ("wall_218_fibers", wall, 1e-6),

@@ -5,11 +5,11 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use seisfe::kernel::assembler::EvalContext;
 use seisfe::kernel::{Assembler, LinearSolver, TangentCoefficients};
+use seisfe::models::frame9;
 use seisfe::models::{grid_frame_3d, shear_building, StoryDampers};
 use seisfe::motions::{data::data_path, read_record};
 use seisfe::prelude::*;
 use seisfe_benches::newmark;
-use seisfe_validation::cases::frame9;
 use std::time::Duration;
 
 const K: [f64; 8] = [3.4e5, 3.2e5, 2.85e5, 2.69e5, 2.43e5, 2.07e5, 1.69e5, 1.37e5];
@@ -52,7 +52,7 @@ fn shear8(c: &mut Criterion) {
 }
 
 fn frame9_elastic(c: &mut Criterion) {
-    let Ok(prepared) = frame9::prepare() else {
+    let Some(Ok(prepared)) = seisfe_benches::frame9().map(|f| frame9::prepare(&f)) else {
         eprintln!("frame_modal_pdelta reference missing: benchmark skipped");
         return;
     };

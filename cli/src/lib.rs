@@ -7,8 +7,9 @@
 //! analyses it. See `README.md` for the compatibility table.
 //!
 //! The `seisfe` binary: `seisfe run model.tcl [--out DIR]`, `seisfe check model.tcl`,
-//! `seisfe motions info FILE`, `seisfe validate list|run ...`. Exit codes: 0 ok, 1 analysis
-//! failed, 2 bad input.
+//! `seisfe convert model.tcl -o model.toml`, `seisfe motions info FILE`. Exit codes: 0 ok,
+//! 1 analysis failed, 2 bad input. The dissertation's validation registry is its own binary
+//! (`cargo run -p seisfe-validation -- list|run ...`): the CLI does not link it.
 #![warn(missing_docs)]
 
 pub mod args;

@@ -48,11 +48,6 @@ enum Command {
         #[command(subcommand)]
         command: MotionsCommand,
     },
-    /// The dissertation's validation registry.
-    Validate {
-        #[command(subcommand)]
-        command: ValidateCommand,
-    },
 }
 
 #[derive(Subcommand)]
@@ -61,23 +56,6 @@ enum MotionsCommand {
     Info {
         /// The record (PEER AT2 or another format seisfe reads).
         file: PathBuf,
-    },
-}
-
-#[derive(Subcommand)]
-enum ValidateCommand {
-    /// Lists the entries.
-    List,
-    /// Runs entries (or `all`), writing ID.json and ID.svg to DIR.
-    Run {
-        /// Entry ids or `all`.
-        ids: Vec<String>,
-        /// Output folder.
-        #[arg(long, default_value = "validation-out")]
-        out: PathBuf,
-        /// Shorter runs.
-        #[arg(long)]
-        quick: bool,
     },
 }
 
@@ -156,61 +134,6 @@ fn run(script: &Path, out: Option<PathBuf>, check_only: bool, quiet: bool) -> Ex
     ExitCode::from(code)
 }
 
-fn validate(command: ValidateCommand) -> ExitCode {
-    use seisfe_validation::{registry, run_entry, RunOptions};
-    let entries = registry();
-    match command {
-        ValidateCommand::List => {
-            for e in &entries {
-                println!("{:<10} {:<10} {}", e.id, e.status.as_str(), e.title);
-            }
-            ExitCode::SUCCESS
-        }
-        ValidateCommand::Run { ids, out, quick } => {
-            if ids.is_empty() {
-                eprintln!("error: give entry ids or 'all' (see 'seisfe validate list')");
-                return ExitCode::from(2);
-            }
-            let mut selected = Vec::new();
-            for id in &ids {
-                if id == "all" {
-                    selected = entries.iter().collect();
-                    break;
-                }
-                match entries.iter().find(|e| e.id == id) {
-                    Some(e) => selected.push(e),
-                    None => {
-                        eprintln!("error: unknown entry '{id}' (see 'seisfe validate list')");
-                        return ExitCode::from(2);
-                    }
-                }
-            }
-            let opts = RunOptions { quick };
-            let mut failed = false;
-            for e in selected {
-                match run_entry(e, &opts, &out) {
-                    Ok(r) => {
-                        let bad = r.checks.iter().filter(|c| !c.pass).count();
-                        println!(
-                            "{:<10} {} checks, {} failed, {:.1} s",
-                            r.id,
-                            r.checks.len(),
-                            bad,
-                            r.seconds
-                        );
-                        failed |= bad > 0;
-                    }
-                    Err(err) => {
-                        eprintln!("{:<10} could not run: {err}", e.id);
-                        failed = true;
-                    }
-                }
-            }
-            ExitCode::from(u8::from(failed))
-        }
-    }
-}
-
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
@@ -247,6 +170,5 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Command::Validate { command } => validate(command),
     }
 }

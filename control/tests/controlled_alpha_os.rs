@@ -10,8 +10,8 @@ use seisfe_control::{
 };
 use seisfe_elements::{Orientation, ZeroLength};
 use seisfe_kernel::{
-    Analysis, AnalysisError, AnalysisSetup, Domain, EleTag, FallbackPolicy, FnSeries, LoadPattern,
-    NodeTag, Numberer, TimeSeries,
+    Analysis, AnalysisError, AnalysisSetup, Domain, EleTag, FnSeries, LoadPattern, NodeTag,
+    Numberer, TimeSeries,
 };
 use seisfe_materials::Elastic;
 use seisfe_solvers::linear::DenseLu;
@@ -99,15 +99,15 @@ fn run_fe(
     let integ =
         ControlledAlphaOs::new(alpha, controller, form, &dofs(n), ss, Some(series())).unwrap();
     let probe = integ.probe();
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(integ),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            Box::new(integ),
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
+            Box::new(DenseLu::new()),
+        )
+        .with_numberer(Numberer::Plain),
+    );
     let (mut x, mut u) = (Vec::new(), Vec::new());
     for _ in 0..steps {
         an.step(&mut d, dt).unwrap();
@@ -334,15 +334,15 @@ fn folded_form_needs_a_linear_controller_and_free_dofs() {
     )
     .unwrap();
     let mut d = fe_building(&bld);
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(integ),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            Box::new(integ),
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
+            Box::new(DenseLu::new()),
+        )
+        .with_numberer(Numberer::Plain),
+    );
     let err = an.step(&mut d, 0.01).unwrap_err();
     assert!(
         matches!(err, AnalysisError::InvalidParameter { ref object, .. } if object.contains("node 0")),

@@ -296,21 +296,23 @@ pub fn monolithic(
     let mut parts = frame_parts(s);
     parts.extend(device_parts(s));
     let mut d = domain(s, &parts, Some(record))?;
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator,
-        algorithm: Box::new(KrylovNewton::default()),
-        fallback_algorithms: vec![
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            integrator,
+            Box::new(KrylovNewton::default()),
+            Box::new(NormTest::norm_unbalance(1e-4, 100)?),
+            Box::new(DenseLu::new()),
+        )
+        .with_fallbacks(vec![
             Box::new(Newton::default()),
             Box::new(NewtonLineSearch::default()),
-        ],
-        test: Box::new(NormTest::norm_unbalance(1e-4, 100)?),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy {
+        ])
+        .with_numberer(Numberer::Plain)
+        .with_policy(FallbackPolicy {
             max_halvings: 8,
             ..FallbackPolicy::default()
-        },
-    });
+        }),
+    );
     let steps = (t_end / dt).round() as usize;
     let n = s.levels();
     // the consistent start: at rest, relative acceleration -a_g(0) (the record's first

@@ -13,9 +13,7 @@ use seisfe_control::{
     simulate, ControlForm, ControlledAlphaOs, Controller, LqrController, LqrDesign, ShearBuilding,
     SlidingSurface, SmcController, SmcParameters, StateSpace,
 };
-use seisfe_kernel::{
-    Analysis, AnalysisSetup, EleTag, FallbackPolicy, NodeTag, Numberer, Response, TimeSeries,
-};
+use seisfe_kernel::{Analysis, AnalysisSetup, EleTag, NodeTag, Numberer, Response, TimeSeries};
 use seisfe_motions::{data::data_path, read_record, GroundMotion};
 use seisfe_solvers::linear::DenseLu;
 use seisfe_solvers::{KrylovNewton, Newmark, NewtonLineSearch, NormTest};
@@ -216,15 +214,16 @@ pub fn run_fe_with(
         }
         None => Box::new(Newmark::average_acceleration()),
     };
-    let mut analysis = Analysis::new(AnalysisSetup {
-        integrator,
-        algorithm: Box::new(KrylovNewton::default()),
-        fallback_algorithms: vec![Box::new(NewtonLineSearch::default())],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 50)?),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut analysis = Analysis::new(
+        AnalysisSetup::new(
+            integrator,
+            Box::new(KrylovNewton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-10, 50)?),
+            Box::new(DenseLu::new()),
+        )
+        .with_fallbacks(vec![Box::new(NewtonLineSearch::default())])
+        .with_numberer(Numberer::Plain),
+    );
     let mut h = History::default();
     for _ in 0..steps {
         analysis.step(&mut d, dt)?;

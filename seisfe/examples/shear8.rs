@@ -10,15 +10,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "ground_motions/RSN180_IMPVALL.H_H-E05230.AT2",
     )?)?;
     d.add_pattern(uniform_excitation(1, 0, &record, 1.0)?)?;
-    let mut analysis = Analysis::new(AnalysisSetup {
-        integrator: Box::new(Newmark::average_acceleration()),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![Box::new(KrylovNewton::default())],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 50)?),
-        solver: default_solver(8, false),
-        numberer: Numberer::Rcm,
-        policy: FallbackPolicy::default(),
-    });
+    // OpenSees's transient defaults (Newmark average acceleration, Newton, RCM), changed
+    // where this analysis differs
+    let mut analysis = Analysis::new(
+        AnalysisSetup::transient(8)
+            .with_fallbacks(vec![Box::new(KrylovNewton::default())])
+            .with_test(Box::new(NormTest::norm_disp_incr(1e-10, 50)?)),
+    );
     let mut roof = NodeRecorder::new(
         &d,
         vec![NodeTag(8)],

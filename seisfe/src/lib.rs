@@ -33,7 +33,6 @@ pub use seisfe_solvers as solvers;
 
 /// The names most analyses need.
 pub mod prelude {
-    pub use seisfe_models::excitation::{ground_acceleration_series, uniform_excitation};
     pub use seisfe_elements::{
         CoordTransform, CorotTransf2d, CorotTransf3d, ElasticBeamColumn, LinearTransf2d,
         LinearTransf3d, Orientation, TwoNodeLink, ZeroLength,
@@ -46,6 +45,7 @@ pub mod prelude {
         UniaxialMaterial,
     };
     pub use seisfe_materials::*;
+    pub use seisfe_models::excitation::{ground_acceleration_series, uniform_excitation};
     pub use seisfe_motions::{read_record, Excitation, GroundMotion, G};
     pub use seisfe_solvers::linear::{
         default_solver, DenseCholesky, DenseLu, SparseCholesky, SparseLu,

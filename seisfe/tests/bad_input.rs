@@ -10,15 +10,16 @@ fn setup(
     max_iter: usize,
     policy: FallbackPolicy,
 ) -> Analysis {
-    Analysis::new(AnalysisSetup {
-        integrator,
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-12, max_iter).unwrap()),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy,
-    })
+    Analysis::new(
+        AnalysisSetup::new(
+            integrator,
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-12, max_iter).unwrap()),
+            Box::new(DenseLu::new()),
+        )
+        .with_numberer(Numberer::Plain)
+        .with_policy(policy),
+    )
 }
 
 #[test]

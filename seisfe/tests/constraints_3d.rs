@@ -118,15 +118,12 @@ fn frame(constrained: bool) -> Domain {
 }
 
 fn setup(n: usize) -> AnalysisSetup {
-    AnalysisSetup {
-        integrator: Box::new(LoadControl::new(1.0).unwrap()),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_unbalance(1e-8, 10).unwrap()),
-        solver: default_solver(n, false),
-        numberer: Numberer::Rcm,
-        policy: FallbackPolicy::default(),
-    }
+    AnalysisSetup::new(
+        Box::new(LoadControl::new(1.0).unwrap()),
+        Box::new(Newton::default()),
+        Box::new(NormTest::norm_unbalance(1e-8, 10).unwrap()),
+        default_solver(n, false),
+    )
 }
 
 #[test]

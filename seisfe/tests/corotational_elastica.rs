@@ -43,15 +43,12 @@ fn tip_moment_rolls_the_cantilever_into_a_circle() {
     })
     .unwrap();
     let steps = 40;
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(LoadControl::new(1.0 / steps as f64).unwrap()),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 50).unwrap()),
-        solver: default_solver(3 * n as usize, false),
-        numberer: Numberer::Rcm,
-        policy: FallbackPolicy::default(),
-    });
+    let mut an = Analysis::new(AnalysisSetup::new(
+        Box::new(LoadControl::new(1.0 / steps as f64).unwrap()),
+        Box::new(Newton::default()),
+        Box::new(NormTest::norm_disp_incr(1e-10, 50).unwrap()),
+        default_solver(3 * n as usize, false),
+    ));
     for _ in 0..steps {
         an.step(&mut d, 0.0).unwrap();
     }

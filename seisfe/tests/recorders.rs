@@ -35,18 +35,19 @@ fn csv_keeps_every_committed_step_when_the_run_stops() {
     .unwrap();
     let mut drift =
         DriftRecorder::new(&d, &[(NodeTag(1), NodeTag(2))], 0, 0, false, Sink::memory()).unwrap();
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(Newmark::average_acceleration()),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-12, 10).unwrap()),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy {
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            Box::new(Newmark::average_acceleration()),
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-12, 10).unwrap()),
+            Box::new(DenseLu::new()),
+        )
+        .with_numberer(Numberer::Plain)
+        .with_policy(FallbackPolicy {
             try_algorithms: false,
             max_halvings: 0,
-        },
-    });
+        }),
+    );
     let err = an
         .analyze(&mut d, 100, 0.01, &mut [&mut disp, &mut drift])
         .unwrap_err();

@@ -8,8 +8,8 @@ mod common;
 use common::add_pair;
 use faer::MatMut;
 use seisfe_kernel::{
-    Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError, ElementTrial, FallbackPolicy,
-    FnSeries, LoadPattern, NodeIdx, NodeTag, Numberer,
+    Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError, ElementTrial, FnSeries,
+    LoadPattern, NodeIdx, NodeTag, Numberer,
 };
 use seisfe_solvers::linear::DenseLu;
 use seisfe_solvers::substructure::{
@@ -122,15 +122,15 @@ fn partitioned_alpha_os_equals_monolithic_alpha_os() {
     let (dt, steps, alpha) = (0.01, 800, -0.1);
     // monolithic: the kernel's AlphaOs on the whole model
     let mut whole = chain(true, true, true);
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(AlphaOs::new(alpha).unwrap()),
-        algorithm: Box::new(LinearAlgorithm),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            Box::new(AlphaOs::new(alpha).unwrap()),
+            Box::new(LinearAlgorithm),
+            Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
+            Box::new(DenseLu::new()),
+        )
+        .with_numberer(Numberer::Plain),
+    );
     // partitioned: frame (FE, nodes 1-2, free DOFs both interface) + device (spring 0-1)
     let frame = {
         let d = chain(false, false, true);

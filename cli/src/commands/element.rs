@@ -109,7 +109,12 @@ fn nodes(s: &mut Session, tag: u32, tags: &[u32], a: &Args) -> Result<ElementNod
             source,
         })?;
     let ndf = idx.first().map(|&i| d.node(i).ndf).unwrap_or(d.ndf());
-    Ok((idx, coords.iter().map(|c| c.to_vec()).collect(), d.ndm(), ndf))
+    Ok((
+        idx,
+        coords.iter().map(|c| c.to_vec()).collect(),
+        d.ndm(),
+        ndf,
+    ))
 }
 
 fn orientation(a: &mut Args, ndm: usize) -> Result<Orientation, CliError> {

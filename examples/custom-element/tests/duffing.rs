@@ -15,15 +15,15 @@ fn period(k: f64, h: f64, m: f64, a: f64) -> f64 {
     d.set_node_disp(NodeTag(1), 0, a).unwrap();
     d.set_node_accel(NodeTag(1), 0, -(k * a + h * a.powi(3)) / m)
         .unwrap();
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(Newmark::average_acceleration()),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-13, 20).unwrap()),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            Box::new(Newmark::average_acceleration()),
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-13, 20).unwrap()),
+            Box::new(DenseLu::new()),
+        )
+        .with_numberer(Numberer::Plain),
+    );
     let t0 = 2.0 * PI * (m / k).sqrt();
     let dt = t0 / 2000.0;
     let mut crossings = Vec::new();

@@ -44,8 +44,8 @@ use seisfe_elements::{
 };
 use seisfe_elements::{Orientation, ZeroLength};
 use seisfe_kernel::{
-    Analysis, AnalysisSetup, Domain, EleTag, FallbackPolicy, NodeTag, Numberer, PathSeries,
-    Response, TimeSeries, UniaxialMaterial,
+    Analysis, AnalysisSetup, Domain, EleTag, NodeTag, Numberer, PathSeries, Response, TimeSeries,
+    UniaxialMaterial,
 };
 use seisfe_materials::{Elastic, Steel01, Viscous};
 use seisfe_motions::baseline::baseline_correct;

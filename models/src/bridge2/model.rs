@@ -288,15 +288,16 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Error> 
         }
         None => Box::new(Newmark::average_acceleration()),
     };
-    let mut analysis = Analysis::new(AnalysisSetup {
-        integrator,
-        algorithm: Box::new(KrylovNewton::default()),
-        fallback_algorithms: vec![Box::new(NewtonLineSearch::default())],
-        test: Box::new(NormTest::norm_disp_incr(1e-8, 50)?),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut analysis = Analysis::new(
+        AnalysisSetup::new(
+            integrator,
+            Box::new(KrylovNewton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-8, 50)?),
+            Box::new(DenseLu::new()),
+        )
+        .with_fallbacks(vec![Box::new(NewtonLineSearch::default())])
+        .with_numberer(Numberer::Plain),
+    );
     let dt = inp.dt / substeps as f64;
     let steps = (inp.samples - 1) * substeps;
     let mut h = History::default();

@@ -6,8 +6,8 @@ use seisfe_elements::{
     BeamIntegration, ElasticBeamColumn, ElasticSection2d, ForceBeamColumn, GeomTransf, LineMass,
 };
 use seisfe_kernel::{
-    Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError, FallbackPolicy, LinearSeries,
-    LoadPattern, ModelError, NodeIdx, NodeTag, Numberer, Section,
+    Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError, LinearSeries, LoadPattern,
+    ModelError, NodeIdx, NodeTag, Section,
 };
 use seisfe_solvers::linear::default_solver;
 use seisfe_solvers::{LoadControl, Newton, NormTest};
@@ -124,15 +124,12 @@ impl Column {
             loads,
             constant: None,
         })?;
-        let mut an = Analysis::new(AnalysisSetup {
-            integrator: Box::new(LoadControl::new(0.1)?),
-            algorithm: Box::new(Newton::default()),
-            fallback_algorithms: vec![],
-            test: Box::new(NormTest::norm_disp_incr(1e-12, 50)?),
-            solver: default_solver(d.total_dofs(), false),
-            numberer: Numberer::Rcm,
-            policy: FallbackPolicy::default(),
-        });
+        let mut an = Analysis::new(AnalysisSetup::new(
+            Box::new(LoadControl::new(0.1)?),
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-12, 50)?),
+            default_solver(d.total_dofs(), false),
+        ));
         for _ in 0..10 {
             an.step(&mut d, 0.0)?;
         }

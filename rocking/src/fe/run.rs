@@ -3,10 +3,7 @@
 
 use super::column::ColumnModel;
 use super::error::{positive, FeError};
-use seisfe_kernel::{
-    Algorithm, Analysis, AnalysisSetup, FallbackPolicy, Integrator, LoadPattern, Numberer,
-    TimeSeries,
-};
+use seisfe_kernel::{Algorithm, Analysis, AnalysisSetup, Integrator, LoadPattern, TimeSeries};
 use seisfe_solvers::linear::default_solver;
 use seisfe_solvers::{Hht, KrylovNewton, Newmark, Newton, NewtonLineSearch, NormTest};
 
@@ -111,15 +108,15 @@ impl ColumnModel {
             dir: 0,
             accel,
         })?;
-        let mut an = Analysis::new(AnalysisSetup {
-            integrator,
-            algorithm: Box::new(Newton::default()),
-            fallback_algorithms: fallback,
-            test: Box::new(NormTest::norm_disp_incr(opts.tol, 50)?),
-            solver: default_solver(self.domain.total_dofs(), false),
-            numberer: Numberer::Rcm,
-            policy: FallbackPolicy::default(),
-        });
+        let mut an = Analysis::new(
+            AnalysisSetup::new(
+                integrator,
+                Box::new(Newton::default()),
+                Box::new(NormTest::norm_disp_incr(opts.tol, 50)?),
+                default_solver(self.domain.total_dofs(), false),
+            )
+            .with_fallbacks(fallback),
+        );
         let steps = (t_end / dt).round() as usize;
         let mut h = FeHistory::default();
         self.record(&mut h, 0)?;

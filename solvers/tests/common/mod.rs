@@ -90,13 +90,11 @@ pub fn chain(m: &[f64], k: &[f64]) -> Domain {
 }
 
 pub fn setup(integrator: Box<dyn Integrator>) -> AnalysisSetup {
-    AnalysisSetup {
+    AnalysisSetup::new(
         integrator,
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-12, 20).unwrap()),
-        solver: Box::new(seisfe_solvers::linear::DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    }
+        Box::new(Newton::default()),
+        Box::new(NormTest::norm_disp_incr(1e-12, 20).unwrap()),
+        Box::new(seisfe_solvers::linear::DenseLu::new()),
+    )
+    .with_numberer(Numberer::Plain)
 }

@@ -74,15 +74,15 @@ fn element_run(
         Orientation::default(),
     )?;
     d.add_element(EleTag(2), Box::new(spring))?;
-    let mut an = Analysis::new(AnalysisSetup {
-        integrator: Box::new(Newmark::average_acceleration()),
-        algorithm: Box::new(Newton::default()),
-        fallback_algorithms: vec![],
-        test: Box::new(NormTest::norm_disp_incr(1e-12, 20)?),
-        solver: default_solver(1, false),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+    let mut an = Analysis::new(
+        AnalysisSetup::new(
+            Box::new(Newmark::average_acceleration()),
+            Box::new(Newton::default()),
+            Box::new(NormTest::norm_disp_incr(1e-12, 20)?),
+            default_solver(1, false),
+        )
+        .with_numberer(Numberer::Plain),
+    );
     let mut out = Vec::with_capacity(steps);
     for _ in 0..steps {
         an.step(&mut d, dt)?;

@@ -76,18 +76,19 @@ pub(crate) fn run_shear8(
     } else {
         Box::new(Newton::default())
     };
-    let mut analysis = Analysis::new(AnalysisSetup {
-        integrator,
-        algorithm,
-        fallback_algorithms: vec![
+    let mut analysis = Analysis::new(
+        AnalysisSetup::new(
+            integrator,
+            algorithm,
+            Box::new(NormTest::norm_disp_incr(1e-10, 50)?),
+            Box::new(DenseLu::new()),
+        )
+        .with_fallbacks(vec![
             Box::new(KrylovNewton::new(6)),
             Box::new(NewtonLineSearch::default()),
-        ],
-        test: Box::new(NormTest::norm_disp_incr(1e-10, 50)?),
-        solver: Box::new(DenseLu::new()),
-        numberer: Numberer::Plain,
-        policy: FallbackPolicy::default(),
-    });
+        ])
+        .with_numberer(Numberer::Plain),
+    );
     let steps = (record.duration() / dt).round() as usize;
     let mut drift = vec![0.0f64; 8];
     let mut acc = vec![0.0f64; 8];
