@@ -36,4 +36,6 @@ pub mod wall9;
 
 pub use error::Error;
 pub use frame::{grid_frame_3d, MemberProps, PlaneFrame};
-pub use shear_building::{shear_building, shear_building_per_story, StoryDampers};
+pub use shear_building::{
+    shear_building, shear_building_per_story, ShearBuildingParams, StoryDampers,
+};

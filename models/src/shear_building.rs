@@ -88,3 +88,47 @@ pub fn shear_building_per_story(
     }
     Ok(d)
 }
+
+/// The parameters of [`shear_building_per_story`] as one value; [`Default`] is the
+/// eight-story building of Table 2.2 (345.6 t per floor, story stiffnesses 3.4e5 ...
+/// 1.37e5 kN/m) with the Section 2.5.3 stories (yield drift 0.02 m, post-yield ratio 0.1)
+/// and no dampers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShearBuildingParams {
+    /// Floor masses, bottom up (t).
+    pub masses: Vec<f64>,
+    /// Story stiffnesses, bottom up (kN/m).
+    pub stiffness: Vec<f64>,
+    /// Yield drift per story (m).
+    pub yield_drifts: Vec<f64>,
+    /// Post-yield stiffness ratio of the Steel01 springs.
+    pub post_yield_ratio: f64,
+    /// Dampers per story.
+    pub dampers: Vec<Option<StoryDampers>>,
+}
+
+impl Default for ShearBuildingParams {
+    fn default() -> Self {
+        use crate::shear8_control::{B, DY, K, MASS};
+        Self {
+            masses: vec![MASS; K.len()],
+            stiffness: K.to_vec(),
+            yield_drifts: vec![DY; K.len()],
+            post_yield_ratio: B,
+            dampers: vec![None; K.len()],
+        }
+    }
+}
+
+impl ShearBuildingParams {
+    /// Builds the model ([`shear_building_per_story`]).
+    pub fn build(&self) -> Result<Domain, ModelError> {
+        shear_building_per_story(
+            &self.masses,
+            &self.stiffness,
+            &self.yield_drifts,
+            self.post_yield_ratio,
+            &self.dampers,
+        )
+    }
+}
