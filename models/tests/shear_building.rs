@@ -28,6 +28,10 @@ fn roof_load_displaces_the_springs_in_series() {
     for (i, k) in p.stiffness.iter().enumerate() {
         let drift = d.node_disp(NodeTag(i as u32 + 1), 0).unwrap()
             - d.node_disp(NodeTag(i as u32), 0).unwrap();
-        assert!((drift - load / k).abs() < 1e-9 * load / k, "story {}", i + 1);
+        assert!(
+            (drift - load / k).abs() < 1e-9 * load / k,
+            "story {}",
+            i + 1
+        );
     }
 }
