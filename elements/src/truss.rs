@@ -50,6 +50,8 @@ pub struct Truss {
     force: [f64; 6],
     /// Committed copy of the trial kinematics and force.
     committed: Kinematics,
+    /// Whether the domain's Rayleigh damping acts on the element (OpenSees `-doRayleigh`).
+    rayleigh: bool,
 }
 
 /// The part of the trial state that `revert` restores (the material restores its own).
@@ -104,10 +106,18 @@ impl Truss {
                 ln: l0,
                 force: [0.0; 6],
             },
+            rayleigh: false,
         };
         t.state(V3::zeros(), V3::zeros())?;
         t.committed = t.kinematics();
         Ok(t)
+    }
+
+    /// Lets the domain's Rayleigh damping act on the element, its mass included (OpenSees
+    /// `-doRayleigh 1`; without it, as in OpenSees `Truss::getDamp`, the truss takes none).
+    pub fn with_rayleigh(mut self, on: bool) -> Self {
+        self.rayleigh = on;
+        self
     }
 
     /// Axial force `N = A stress` at the trial state.
@@ -191,6 +201,9 @@ fn name(g: TrussGeometry) -> &'static str {
 }
 
 impl Element for Truss {
+    fn rayleigh_damping(&self) -> bool {
+        self.rayleigh
+    }
     fn type_name(&self) -> &'static str {
         name(self.geometry)
     }

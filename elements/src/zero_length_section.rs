@@ -32,6 +32,7 @@ pub struct ZeroLengthSection {
     k: Mat<f64>,
     k_init: Mat<f64>,
     ks: Mat<f64>,
+    rayleigh: bool,
 }
 
 impl ZeroLengthSection {
@@ -75,10 +76,18 @@ impl ZeroLengthSection {
             k: Mat::zeros(nd, nd),
             k_init,
             ks,
+            rayleigh: false,
         };
         e.section.revert_to_start();
         e.refresh();
         Ok(e)
+    }
+
+    /// Lets the domain's Rayleigh damping act on the element (OpenSees `-doRayleigh 1`;
+    /// without it, as in OpenSees, the element takes none).
+    pub fn with_rayleigh(mut self, on: bool) -> Self {
+        self.rayleigh = on;
+        self
     }
 
     /// The section (for queries of its fibers).
@@ -161,6 +170,9 @@ fn congruence(rows: &[[f64; 12]], ks: &Mat<f64>, nd: usize, mut k: MatMut<'_, f6
 }
 
 impl Element for ZeroLengthSection {
+    fn rayleigh_damping(&self) -> bool {
+        self.rayleigh
+    }
     fn type_name(&self) -> &'static str {
         NAME
     }

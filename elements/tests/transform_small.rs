@@ -1,5 +1,10 @@
 //! Linear and P-Delta transformations: closed-form stiffness, P-Delta geometric stiffness,
 //! tangent = finite difference of the resisting force.
+//!
+//! The P-Delta tangent is OpenSees's symmetric one (`B^T kb B + N/L` on the transverse
+//! directions), which omits the term `(Delta / L) dN/du` of the exact derivative: it equals
+//! the finite difference of the force where the ends have no relative transverse
+//! displacement (`Delta = 0`, any axial force), and it is symmetric everywhere.
 
 mod common;
 
@@ -133,14 +138,16 @@ proptest! {
     ) {
         let t = if pdelta { GeomTransf::PDelta } else { GeomTransf::Linear };
         let el = beam_2d([0.3, -0.2], [0.3 + l * ang.cos(), -0.2 + l * ang.sin()], t, 2.0e4, 0.2, 2.0e-3);
+        let mut u = u;
+        if pdelta {
+            without_transverse_delta(&mut u, 3, &[ang.cos(), ang.sin(), 0.0]);
+        }
         let mut tr = el.clone();
         update(&mut tr, &u, &[0.0; 6]);
         let k = tangent(&tr);
         let fd = fd_jacobian(&el, &u, &[0.0; 6], 1e-6, false);
         prop_assert!(rel_diff(&k, &fd) < 1e-6, "rel diff {}", rel_diff(&k, &fd));
-        if !pdelta {
-            prop_assert!(asymmetry(&k) < 1e-12);
-        }
+        prop_assert!(asymmetry(&k) < 1e-12);
     }
 
     #[test]
@@ -152,13 +159,25 @@ proptest! {
         prop_assume!(c.iter().map(|x| x * x).sum::<f64>() > 0.01);
         let t = if pdelta { GeomTransf::PDelta } else { GeomTransf::Linear };
         let el = beam_3d([1.0, 0.0, -1.0], [1.0 + l * dir[0], l * dir[1], -1.0 + l * dir[2]], t, vz, SEC3);
+        let mut u = u;
+        if pdelta {
+            without_transverse_delta(&mut u, 6, &dir);
+        }
         let mut tr = el.clone();
         update(&mut tr, &u, &[0.0; 12]);
         let k = tangent(&tr);
         let fd = fd_jacobian(&el, &u, &[0.0; 12], 1e-6, false);
         prop_assert!(rel_diff(&k, &fd) < 1e-6, "rel diff {}", rel_diff(&k, &fd));
-        if !pdelta {
-            prop_assert!(asymmetry(&k) < 1e-12);
-        }
+        prop_assert!(asymmetry(&k) < 1e-12);
+    }
+}
+
+/// Moves node J's translations so that the ends keep only their relative displacement along
+/// the chord `dir` (unit; 2D: its first two components): `Delta = 0`.
+fn without_transverse_delta(u: &mut [f64], ndf: usize, dir: &[f64; 3]) {
+    let ndm = if ndf == 3 { 2 } else { 3 };
+    let along: f64 = (0..ndm).map(|i| (u[ndf + i] - u[i]) * dir[i]).sum();
+    for i in 0..ndm {
+        u[ndf + i] = u[i] + along * dir[i];
     }
 }

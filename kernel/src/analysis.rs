@@ -376,14 +376,23 @@ impl Analysis {
             test.start();
             alg.solve_step(&mut view, test.as_mut())
         };
-        if result.is_ok() {
+        let result = result.and_then(|stats| {
             view.integrator.commit(view.st, &mut view.ops);
+            if !view.integrator.is_explicit() && !view.st.evaluates_at_trial() {
+                // HHT and generalized-alpha iterate at u_{n+alpha}; as OpenSees's
+                // `HHT::commit` / `GeneralizedAlpha::commit` do, the elements are updated at
+                // the end-of-step response u_{n+1} before they commit, so the committed
+                // material state (and the reactions) are those of u_{n+1}
+                view.st.eval_at_trial();
+                view.residual(&mut residual)?;
+            }
             // bring the node state to the end of the step before committing
             let (t, st) = (view.st.time, &*view.st);
             view.ops
                 .asm
                 .set_trial(view.ops.domain, &st.u, &st.v, &st.a, t);
-        }
+            Ok(stats)
+        });
         self.residual = residual;
         result
     }

@@ -8,6 +8,7 @@ use crate::error::{AnalysisError, ModelError};
 use crate::linear::SparsityPattern;
 use crate::numbering::Numberer;
 use crate::pattern::LoadPattern;
+use crate::rayleigh::Rayleigh;
 use faer::Mat;
 use rayon::prelude::*;
 
@@ -50,6 +51,8 @@ struct ElementWork {
     mass: Option<Mat<f64>>,
     k_init: Option<Mat<f64>>,
     k_comm: Option<Mat<f64>>,
+    /// Whether the domain's Rayleigh damping acts on the element ([`Element::rayleigh_damping`]).
+    rayleigh: bool,
     /// (local row * n + col, global slot, coefficient)
     scatter: Vec<(u32, u32, f64)>,
 }
@@ -93,6 +96,15 @@ pub struct Assembler {
 
 fn zero(m: &mut Mat<f64>) {
     m.fill(0.0);
+}
+
+/// The Rayleigh coefficients that act on one element: the domain's, or none.
+fn element_rayleigh(domain: Rayleigh, applies: bool) -> Rayleigh {
+    if applies {
+        domain
+    } else {
+        Rayleigh::default()
+    }
 }
 
 impl Assembler {
@@ -224,6 +236,7 @@ impl Assembler {
             mass,
             k_init: Some(k_init),
             k_comm: None,
+            rayleigh: e.rayleigh_damping(),
             scatter,
         }
     }
@@ -263,7 +276,7 @@ impl Assembler {
     /// State determination of every element at the trial state, and each element's total
     /// local force (resisting + inertia + Rayleigh damping when dynamic).
     pub fn evaluate(&mut self, domain: &mut Domain, ctx: EvalContext) -> Result<(), AnalysisError> {
-        let rayleigh = if ctx.dynamic {
+        let domain_rayleigh = if ctx.dynamic {
             domain.rayleigh.unwrap_or_default()
         } else {
             Default::default()
@@ -286,6 +299,7 @@ impl Assembler {
                 time: ctx.time,
             };
             e.update(&trial)?;
+            let rayleigh = element_rayleigh(domain_rayleigh, w.rayleigh);
             let f = e.resisting_force();
             w.force.copy_from_slice(f);
             if w.force.iter().any(|x| !x.is_finite()) {
@@ -406,10 +420,11 @@ impl Assembler {
     /// are formed from the last evaluation.
     pub fn assemble(&mut self, domain: &Domain, coef: TangentCoefficients, values: &mut [f64]) {
         values.iter_mut().for_each(|x| *x = 0.0);
-        let rayleigh = domain.rayleigh.unwrap_or_default();
+        let domain_rayleigh = domain.rayleigh.unwrap_or_default();
         let (ck, cc, cm) = (coef.stiffness, coef.damping, coef.mass);
         #[allow(clippy::borrowed_box)]
         let form = |(e, w): (&Box<dyn Element>, &mut ElementWork)| {
+            let rayleigh = element_rayleigh(domain_rayleigh, w.rayleigh);
             zero(&mut w.local);
             // the current tangent goes straight into the (zeroed) local matrix
             let c_tangent = if coef.initial_stiffness { 0.0 } else { ck } + cc * rayleigh.beta_k;
@@ -456,7 +471,7 @@ impl Assembler {
                 values[slot as usize] += c * w.local[(i, j)];
             }
         }
-        let node_coef = cm + cc * rayleigh.alpha_m;
+        let node_coef = cm + cc * domain_rayleigh.alpha_m;
         if node_coef != 0.0 {
             for &(slot, i, c) in &self.mass_scatter {
                 values[slot] += node_coef * c * self.nodal_mass[i];
@@ -525,7 +540,7 @@ impl Assembler {
                     source,
                 });
             }
-            if keep_committed {
+            if keep_committed && w.rayleigh {
                 let n = w.dofs.len();
                 let kc = w.k_comm.get_or_insert_with(|| Mat::zeros(n, n));
                 zero(kc);

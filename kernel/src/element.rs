@@ -78,6 +78,15 @@ pub trait Element: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn tangent(&self, k: MatMut<'_, f64>);
     /// Stiffness of the virgin element at its initial geometry.
     fn initial_stiffness(&self, k: MatMut<'_, f64>);
+    /// Whether the domain's Rayleigh damping (`rayleigh alphaM betaK betaKinit betaKcomm`,
+    /// [`crate::Rayleigh`]) acts on this element: its mass-proportional part on the element's
+    /// own mass and its stiffness-proportional parts on the element's stiffness. As in
+    /// OpenSees, every element takes it (`Element::getDamp`) except those with a
+    /// `-doRayleigh` flag (truss, corotTruss, zeroLength, zeroLengthSection, twoNodeLink),
+    /// which take it only with `-doRayleigh 1`. Nodal masses always take `alphaM`.
+    fn rayleigh_damping(&self) -> bool {
+        true
+    }
     /// Whether [`Element::damping`] is non-zero (lets the kernel skip it).
     fn has_damping(&self) -> bool {
         false

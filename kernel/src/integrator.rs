@@ -61,6 +61,15 @@ impl StepState {
         self.time_eval = self.time;
     }
 
+    /// Whether the evaluation state is the trial state (Newmark; not HHT or
+    /// generalized-alpha, which evaluate at `t_{n+alpha}`).
+    pub fn evaluates_at_trial(&self) -> bool {
+        self.time_eval == self.time
+            && self.u_eval == self.u
+            && self.v_eval == self.v
+            && self.a_eval == self.a
+    }
+
     /// Trial state back to the committed state.
     pub fn revert(&mut self) {
         self.u.copy_from_slice(&self.u_c);

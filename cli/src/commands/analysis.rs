@@ -73,23 +73,43 @@ fn integrator(words: &[String]) -> Result<Box<dyn Integrator>, CliError> {
         "CentralDifference" => Box::new(CentralDifference::new()),
         "LoadControl" => {
             let dl = a.f64("dLambda")?;
-            a.numbers("numIter minLambda maxLambda")?;
-            Box::new(LoadControl::new(dl).ctx(&cmd)?)
+            let (num_iter, lo, hi) = adaptive_bounds(&mut a, dl, ["minLambda", "maxLambda"])?;
+            Box::new(LoadControl::adaptive(dl, num_iter, lo, hi).ctx(&cmd)?)
         }
         "DisplacementControl" => {
             let node = a.tag("nodeTag")?;
             let dof = a.usize("dof")?;
             let du = a.f64("incr")?;
-            a.numbers("numIter dUmin dUmax")?;
+            let (num_iter, lo, hi) = adaptive_bounds(&mut a, du, ["dUmin", "dUmax"])?;
             if dof == 0 {
                 return Err(a.error("dof is 1-based"));
             }
-            Box::new(DisplacementControl::new(NodeTag(node), dof - 1, du).ctx(&cmd)?)
+            Box::new(
+                DisplacementControl::adaptive(NodeTag(node), dof - 1, du, num_iter, lo, hi)
+                    .ctx(&cmd)?,
+            )
         }
         other => return Err(a.error(format!("unknown or unsupported integrator '{other}'"))),
     };
     a.finish()?;
     Ok(i)
+}
+
+/// The optional `numIter min max` of `LoadControl` / `DisplacementControl` (OpenSees reads them
+/// only as a triple; without them the increment is constant: `min = max = incr`).
+fn adaptive_bounds(
+    a: &mut Args,
+    incr: f64,
+    [min, max]: [&str; 2],
+) -> Result<(usize, f64, f64), CliError> {
+    if !a.next_is_number() {
+        return Ok((1, incr, incr));
+    }
+    let num_iter = a.usize("numIter")?;
+    if !a.next_is_number() {
+        return Err(a.error(format!("numIter must be followed by {min} and {max}")));
+    }
+    Ok((num_iter, a.f64(min)?, a.f64(max)?))
 }
 
 fn algorithm(words: &[String]) -> Result<Box<dyn Algorithm>, CliError> {

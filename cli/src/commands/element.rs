@@ -182,14 +182,13 @@ fn truss(s: &mut Session, a: &mut Args, tag: u32, kind: &str) -> Result<Built, C
     let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
     let area = a.f64("A")?;
     let mtag = a.tag("matTag")?;
-    let (mut rho, mut consistent) = (0.0, false);
+    let (mut rho, mut consistent, mut rayleigh) = (0.0, false, false);
     while let Some(opt) = a.opt_word() {
         match opt.as_str() {
             "-rho" => rho = a.f64("rho")?,
             "-cMass" => consistent = a.usize("cFlag")? != 0,
-            "-doRayleigh" => {
-                a.usize("rFlag")?;
-            }
+            // OpenSees's truss reads the flag as a required integer
+            "-doRayleigh" => rayleigh = a.usize("rFlag")? != 0,
             other => return Err(a.unknown_option(other)),
         }
     }
@@ -203,7 +202,7 @@ fn truss(s: &mut Session, a: &mut Args, tag: u32, kind: &str) -> Result<Built, C
     let mass = mass_of(rho, consistent);
     Ok(
         Truss::new(&idx, &refs(&coords), ndm, area, m, geometry, mass)
-            .map(|e| Box::new(e) as Box<dyn Element>),
+            .map(|e| Box::new(e.with_rayleigh(rayleigh)) as Box<dyn Element>),
     )
 }
 
@@ -335,7 +334,18 @@ type Springs = (
     Vec<Box<dyn seisfe::kernel::UniaxialMaterial>>,
     Vec<usize>,
     Orientation,
+    bool,
 );
+
+/// `-doRayleigh <flag>` of the zero-length family: the flag alone means 1 (OpenSees
+/// `OPS_ZeroLength`); without the option the element takes no Rayleigh damping.
+fn do_rayleigh(a: &mut Args) -> Result<bool, CliError> {
+    if a.next_is_number() {
+        Ok(a.usize("rFlag")? != 0)
+    } else {
+        Ok(true)
+    }
+}
 
 /// `-mat m1 m2 ... -dir d1 d2 ...` plus `-orient` / `-doRayleigh`.
 fn mats_and_dirs(
@@ -345,6 +355,7 @@ fn mats_and_dirs(
     link: &mut Option<&mut LinkOptions>,
 ) -> Result<Springs, CliError> {
     let (mut mats, mut dirs, mut orient) = (Vec::new(), Vec::new(), Orientation::default());
+    let mut rayleigh = false;
     while let Some(opt) = a.opt_word() {
         match opt.as_str() {
             "-mat" => {
@@ -354,9 +365,7 @@ fn mats_and_dirs(
             }
             "-dir" => dirs = a.tags("dir")?.into_iter().map(|d| d as usize).collect(),
             "-orient" => orient = orientation(a, ndm)?,
-            "-doRayleigh" => {
-                a.usize("rFlag")?;
-            }
+            "-doRayleigh" => rayleigh = do_rayleigh(a)?,
             "-shearDist" if link.is_some() => {
                 let v = a.numbers("shearDist")?;
                 if let (Some(l), Some(&d)) = (link.as_mut(), v.first()) {
@@ -373,16 +382,16 @@ fn mats_and_dirs(
             dirs.len()
         )));
     }
-    Ok((mats, dirs, orient))
+    Ok((mats, dirs, orient, rayleigh))
 }
 
 fn zero_length(s: &mut Session, a: &mut Args, tag: u32) -> Result<Built, CliError> {
     let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
     let (idx, coords, ndm, ndf) = nodes(s, tag, &[i, j], a)?;
-    let (mats, dirs, orient) = mats_and_dirs(s, a, ndm, &mut None)?;
+    let (mats, dirs, orient, rayleigh) = mats_and_dirs(s, a, ndm, &mut None)?;
     Ok(
         ZeroLength::new(&idx, &refs(&coords), ndm, ndf, mats, &dirs, orient)
-            .map(|e| Box::new(e) as Box<dyn Element>),
+            .map(|e| Box::new(e.with_rayleigh(rayleigh)) as Box<dyn Element>),
     )
 }
 
@@ -390,20 +399,18 @@ fn zero_length_section(s: &mut Session, a: &mut Args, tag: u32) -> Result<Built,
     let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
     let sec_tag = a.tag("secTag")?;
     let (idx, coords, ndm, ndf) = nodes(s, tag, &[i, j], a)?;
-    let mut orient = Orientation::default();
+    let (mut orient, mut rayleigh) = (Orientation::default(), false);
     while let Some(opt) = a.opt_word() {
         match opt.as_str() {
             "-orient" => orient = orientation(a, ndm)?,
-            "-doRayleigh" => {
-                a.usize("rFlag")?;
-            }
+            "-doRayleigh" => rayleigh = do_rayleigh(a)?,
             other => return Err(a.unknown_option(other)),
         }
     }
     let sec = section_by_tag(s, sec_tag, a.command())?;
     Ok(
         ZeroLengthSection::new(&idx, &refs(&coords), ndm, ndf, sec, orient)
-            .map(|e| Box::new(e) as Box<dyn Element>),
+            .map(|e| Box::new(e.with_rayleigh(rayleigh)) as Box<dyn Element>),
     )
 }
 
@@ -411,13 +418,13 @@ fn two_node_link(s: &mut Session, a: &mut Args, tag: u32) -> Result<Built, CliEr
     let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
     let (idx, coords, ndm, ndf) = nodes(s, tag, &[i, j], a)?;
     let mut options = LinkOptions::default();
-    let (mats, dirs, orient) = mats_and_dirs(s, a, ndm, &mut Some(&mut options))?;
+    let (mats, dirs, orient, rayleigh) = mats_and_dirs(s, a, ndm, &mut Some(&mut options))?;
     if orient != Orientation::default() {
         options.x = Some(orient.x);
         options.yp = Some(orient.yp);
     }
     Ok(
         TwoNodeLink::new(&idx, &refs(&coords), ndm, ndf, mats, &dirs, options)
-            .map(|e| Box::new(e) as Box<dyn Element>),
+            .map(|e| Box::new(e.with_rayleigh(rayleigh)) as Box<dyn Element>),
     )
 }

@@ -45,6 +45,9 @@ macro_rules! delegate_element {
             fn initial_stiffness(&self, k: faer::MatMut<'_, f64>) {
                 self.core.matrix(k, |m| m.initial_tangent());
             }
+            fn rayleigh_damping(&self) -> bool {
+                self.core.rayleigh
+            }
             fn has_damping(&self) -> bool {
                 self.core.rate_dependent()
             }

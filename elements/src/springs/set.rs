@@ -13,6 +13,8 @@ pub(crate) struct SpringSet {
     materials: Vec<Box<dyn UniaxialMaterial>>,
     force: [f64; 12],
     force_c: [f64; 12],
+    /// Whether the domain's Rayleigh damping acts on the element (OpenSees `-doRayleigh`).
+    pub rayleigh: bool,
 }
 
 impl SpringSet {
@@ -32,6 +34,7 @@ impl SpringSet {
             materials,
             force: [0.0; 12],
             force_c: [0.0; 12],
+            rayleigh: false,
         };
         s.state([0.0; 12], [0.0; 12])?;
         s.force_c = s.force;

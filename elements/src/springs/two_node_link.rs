@@ -108,6 +108,13 @@ impl TwoNodeLink {
             core: SpringSet::new(NAME, nodes, ndf, rows, materials)?,
         })
     }
+
+    /// Lets the domain's Rayleigh damping act on the element (OpenSees `-doRayleigh 1`;
+    /// without it, as in OpenSees, the element takes none).
+    pub fn with_rayleigh(mut self, on: bool) -> Self {
+        self.core.rayleigh = on;
+        self
+    }
 }
 
 super::delegate_element!(TwoNodeLink);

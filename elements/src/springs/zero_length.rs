@@ -50,6 +50,13 @@ impl ZeroLength {
             core: SpringSet::new(NAME, nodes, ndf, rows, materials)?,
         })
     }
+
+    /// Lets the domain's Rayleigh damping act on the element (OpenSees `-doRayleigh 1`;
+    /// without it, as in OpenSees, the element takes none).
+    pub fn with_rayleigh(mut self, on: bool) -> Self {
+        self.core.rayleigh = on;
+        self
+    }
 }
 
 /// Checks that there is one direction per material and at least one material.

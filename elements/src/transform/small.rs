@@ -3,9 +3,11 @@
 //! Both use the constant compatibility matrix `v = B u` of small displacements. The P-Delta
 //! variant adds the shear couple of the axial force on the relative transverse displacement
 //! `Delta` of the two ends: local forces `N Delta / L` at the ends, geometric stiffness
-//! `(N / L) [1 -1; -1 1]` on each transverse direction. Its tangent is the consistent one:
-//! it also contains `(Delta / L) dN/du`, which OpenSees omits, so that the tangent is the
-//! derivative of the resisting force (it is then unsymmetric where `Delta != 0`).
+//! `(N / L) [1 -1; -1 1]` on each transverse direction. The tangent is OpenSees's
+//! (`PDeltaCrdTransf2d/3d::getGlobalStiffMatrix`): `B^T kb B` plus that geometric stiffness,
+//! symmetric, without the term `(Delta / L) dN/du` of the exact derivative. Newton then
+//! converges as in OpenSees (the omitted term is second order in the small displacements)
+//! and the tangent may go to a symmetric solver (`system ProfileSPD`, `UmfPack` on SPD).
 
 use super::axes::{axes_2d, axes_3d, block_rotation};
 use super::CoordTransform;
@@ -197,10 +199,6 @@ impl<const NB: usize, const ND: usize> CoordTransform for SmallTransf<NB, ND> {
         if self.pdelta {
             let l = self.length;
             kg += self.tr.transpose() * self.tr * (q[0] / l);
-            // d(N)/du = kb row 0 * bg; the shear couple varies with N as well.
-            let dn = kb.row(0) * self.bg;
-            let delta = self.tr * self.u;
-            kg += self.tr.transpose() * delta * dn / l;
         }
         add_into(&mut k, &kg);
     }

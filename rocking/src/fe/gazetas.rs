@@ -144,7 +144,9 @@ pub(crate) fn add_support(d: &mut Domain, soil: &HalfSpace, b: f64, l: f64) -> R
             mats,
             &[1, 2, 3, 1, 2, 3],
             Orientation::default(),
-        )?))
+        )?
+        // a domain's Rayleigh damping acts on the footing (OpenSees: `-doRayleigh 1`)
+        .with_rayleigh(true)))
     })
 }
 

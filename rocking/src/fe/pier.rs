@@ -179,7 +179,9 @@ impl RockingPier {
                 vec![spring, damper],
                 &[3, 3],
                 Orientation::default(),
-            )?))
+            )?
+            // the pier's Rayleigh damping acts on the spring (OpenSees: `-doRayleigh 1`)
+            .with_rayleigh(true)))
         })
     }
 
@@ -211,10 +213,12 @@ impl RockingPier {
             x: [0.0, 1.0, 0.0],
             yp: [-1.0, 0.0, 0.0],
         };
+        // the pier's stiffness-proportional damping acts on the interface too (as the model
+        // has always been run; OpenSees would need `-doRayleigh 1` for this)
         add_element(d, INTERFACE, &[below, BASE], |n, x| {
-            Ok(Box::new(ZeroLengthSection::new(
-                n, x, 2, 3, section, vertical,
-            )?))
+            Ok(Box::new(
+                ZeroLengthSection::new(n, x, 2, 3, section, vertical)?.with_rayleigh(true),
+            ))
         })
     }
 }

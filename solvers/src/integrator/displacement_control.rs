@@ -8,11 +8,22 @@ use seisfe_kernel::{
 /// `K du_R = R` and `K du_P = P_ref` are solved and `dlambda` makes the controlled DOF's
 /// increment `dU` (first iteration) or zero (later ones). The reference load is the sum of
 /// the non-constant plain patterns times the rate of their series (1 for `Linear`).
+///
+/// With `numIter dUmin dUmax` (OpenSees `DisplacementControl node dof dU numIter dUmin dUmax`)
+/// the increment adapts as in OpenSees's `DisplacementControl::newStep`: scaled by
+/// `numIter / n_last` before each step and clamped to `[dUmin, dUmax]`, where `n_last` is the
+/// number of Newton corrections of the previous step counted as OpenSees counts them (its
+/// predictor, which this formulation folds into the first correction, not included).
 #[derive(Clone, Debug)]
 pub struct DisplacementControl {
     node: NodeTag,
     dof: usize,
     du: f64,
+    num_iter: f64,
+    du_min: f64,
+    du_max: f64,
+    last_iterations: f64,
+    iterations: usize,
     first: bool,
     p_ref: Vec<f64>,
     du_p: Vec<f64>,
@@ -21,16 +32,41 @@ pub struct DisplacementControl {
 impl DisplacementControl {
     /// Controls `dof` (0-based) of `node` with increment `du` per step.
     pub fn new(node: NodeTag, dof: usize, du: f64) -> Result<Self, AnalysisError> {
-        if !du.is_finite() {
+        Self::adaptive(node, dof, du, 1, du, du)
+    }
+
+    /// Adaptive increments between `du_min` and `du_max` aiming at `num_iter` corrections per
+    /// step (`num_iter = 0` is taken as 1, as OpenSees does).
+    pub fn adaptive(
+        node: NodeTag,
+        dof: usize,
+        du: f64,
+        num_iter: usize,
+        du_min: f64,
+        du_max: f64,
+    ) -> Result<Self, AnalysisError> {
+        if ![du, du_min, du_max].iter().all(|x| x.is_finite()) {
             return Err(invalid(
                 "integrator DisplacementControl",
-                format!("dU must be finite, got {du}"),
+                format!("dU, dUmin and dUmax must be finite, got {du}, {du_min}, {du_max}"),
             ));
         }
+        if du_min > du_max {
+            return Err(invalid(
+                "integrator DisplacementControl",
+                format!("dUmin {du_min} exceeds dUmax {du_max}"),
+            ));
+        }
+        let num_iter = num_iter.max(1) as f64;
         Ok(Self {
             node,
             dof,
             du,
+            num_iter,
+            du_min,
+            du_max,
+            last_iterations: num_iter,
+            iterations: 0,
             first: true,
             p_ref: Vec::new(),
             du_p: Vec::new(),
@@ -40,6 +76,12 @@ impl DisplacementControl {
     /// Changes the increment (e.g. for the next leg of a cyclic protocol).
     pub fn set_increment(&mut self, du: f64) {
         self.du = du;
+        self.last_iterations = self.num_iter;
+    }
+
+    /// The increment of the current (or next) step.
+    pub fn increment(&self) -> f64 {
+        self.du
     }
 }
 
@@ -61,6 +103,8 @@ impl Integrator for DisplacementControl {
         st.a.iter_mut().for_each(|x| *x = 0.0);
         st.time = st.time_c;
         st.eval_at_trial();
+        self.du = (self.du * (self.num_iter / self.last_iterations)).clamp(self.du_min, self.du_max);
+        self.iterations = 0;
         self.first = true;
         Ok(())
     }
@@ -106,6 +150,8 @@ impl Integrator for DisplacementControl {
         }
         st.time += d_lambda;
         st.eval_at_trial();
+        self.iterations += 1;
+        self.last_iterations = self.iterations.saturating_sub(1).max(1) as f64;
         Ok(())
     }
 }

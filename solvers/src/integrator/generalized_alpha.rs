@@ -2,10 +2,17 @@ use super::{invalid, newmark_correct, newmark_predict};
 use seisfe_kernel::{AnalysisError, Integrator, StepState, SystemOps, TangentCoefficients};
 
 /// Generalized-alpha method in OpenSees's convention (`integrator GeneralizedAlpha alphaM
-/// alphaF`): elements are evaluated at `u_{n+alphaF} = (1-alphaF) u_n + alphaF u_{n+1}`,
-/// inertia at `a_{n+alphaM}`, loads at `t_n + alphaF dt`. Defaults
-/// `gamma = 1/2 + alphaM - alphaF`, `beta = (1 + alphaM - alphaF)^2 / 4`.
-/// `alphaM = alphaF = 1` is Newmark average acceleration.
+/// alphaF`): elements are evaluated at `u_{n+alphaF} = (1-alphaF) u_n + alphaF u_{n+1}` and
+/// `v_{n+alphaF}`, loads at `t_n + alphaF dt`; the effective matrix is
+/// `alphaF K + alphaF gamma/(beta dt) C + alphaM/(beta dt^2) M`. As OpenSees's
+/// `GeneralizedAlpha` does, the predictor evaluates inertia at `a_{n+alphaM}` and every
+/// correction at `a_{n+1}` (`GeneralizedAlpha::update` sets the nodes' trial acceleration to
+/// `a_{n+1}`), and the converged step commits the elements at `u_{n+1}`
+/// (`GeneralizedAlpha::commit`; done by the kernel for every integrator whose evaluation
+/// state is not the trial state). These are OpenSees's numbers to round-off on a yielding
+/// shear building (conformance suite). Defaults `gamma = 1/2 + alphaM - alphaF`,
+/// `beta = (1 + alphaM - alphaF)^2 / 4`. `alphaM = alphaF = 1` is Newmark average
+/// acceleration; `alphaM = 1` is HHT, for which the inertia rule makes no difference.
 #[derive(Clone, Debug)]
 pub struct GeneralizedAlpha {
     alpha_m: f64,
@@ -117,6 +124,9 @@ impl Integrator for GeneralizedAlpha {
     ) -> Result<(), AnalysisError> {
         newmark_correct(st, self.gamma, self.beta, delta);
         self.set_eval(st);
+        // OpenSees's `GeneralizedAlpha::update` sets the nodes' trial acceleration to
+        // a_{n+1}, not a_{n+alphaM} (only its predictor, `newStep`, uses a_{n+alphaM})
+        st.a_eval.copy_from_slice(&st.a);
         Ok(())
     }
 }
