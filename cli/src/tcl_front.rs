@@ -1,12 +1,12 @@
-//! The Tcl front end: a real Tcl 8.6 interpreter (the system library, through the `tcl`
-//! crate) in which every OpenSees command is a Tcl procedure forwarding its words to the
+//! The Tcl front end: a real Tcl 8.6 interpreter (the system library, through the binding
+//! in [`crate::tcl`]) in which every OpenSees command is a Tcl procedure forwarding its words to the
 //! [`Session`]. Tcl itself provides `set`, `expr`, `proc`, `foreach`, `source`, `puts`, ...
 
 use crate::session::{Reply, RunMode, Session, COMMANDS};
+use crate::tcl::Interp;
 use std::cell::RefCell;
 use std::path::Path;
 use std::rc::Rc;
-use tcl::{tclosure, Interpreter, Obj, TclResult};
 
 /// How a script ended.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,42 +53,36 @@ rename exit ::seisfe::tcl_exit
 proc exit {{code 0}} { return -code error -errorcode [list SEISFE_EXIT $code] "exit $code" }
 "#;
 
-fn register(interp: &Interpreter, session: Rc<RefCell<Session>>) -> Result<(), String> {
-    let s = session;
-    // `words` is never an empty list (the command name comes first): the binding's list
-    // conversion must not see an empty list object.
-    let _name = tclosure!(interp, cmd: "::seisfe::native", move |words: Vec<String>| -> TclResult<Obj> {
+fn register(interp: &Interp, session: Rc<RefCell<Session>>) -> Result<(), String> {
+    interp.create_command("::seisfe::native", move |words| {
         let mut words = words.into_iter();
         let cmd = words.next().unwrap_or_default();
-        let reply = match s.try_borrow_mut() {
+        let reply = match session.try_borrow_mut() {
             Ok(mut session) => session.dispatch(&cmd, words.collect()),
             Err(_) => Err(crate::error::CliError::input(&cmd, "re-entrant call")),
         };
-        let parts: Vec<String> = match reply {
+        Ok(match reply {
             Ok(Reply::Value(v)) => vec!["ok".into(), v],
             Ok(Reply::Body(b)) => vec!["body".into(), b],
             Err(e) => vec!["err".into(), e.to_string()],
-        };
-        Ok(Obj::from(parts))
-    });
-    interp.run(GLUE).map_err(|e| format!("{e:?}"))?;
+        })
+    })?;
+    interp.eval(GLUE)?;
     for c in COMMANDS {
-        let proc_def = format!(
-            "proc ::{c} args {{ ::seisfe::reply [::seisfe::native [linsert $args 0 {c}]] }}"
-        );
-        interp
-            .run(proc_def.as_str())
-            .map_err(|e| format!("{e:?}"))?;
+        interp.eval(&format!(
+            "proc ::{c} args {{ ::seisfe::reply [::seisfe::native {c} {{*}}$args] }}"
+        ))?;
     }
     Ok(())
 }
 
-fn tcl_quote(s: &str) -> String {
-    let mut out = String::from("{");
-    out.push_str(s);
-    out.push('}');
-    out
-}
+/// Runs the script in the script's folder and keeps how it ended in `::seisfe::*`.
+const DRIVER: &str = r#"
+cd $::seisfe::dir
+set ::seisfe::rc [catch {source $::seisfe::script} ::seisfe::msg]
+set ::seisfe::info [expr {[info exists ::errorInfo] ? $::errorInfo : {}}]
+set ::seisfe::code [expr {[info exists ::errorCode] ? $::errorCode : {}}]
+"#;
 
 /// The script line of the failing top-level command, from Tcl's `errorInfo`.
 fn error_line(info: &str) -> Option<usize> {
@@ -107,18 +101,17 @@ pub fn run_script(path: &Path, mode: RunMode) -> Result<Outcome, String> {
         .canonicalize()
         .map_err(|e| format!("cannot open '{}': {e}", path.display()))?;
     let dir = script.parent().map(Path::to_path_buf).unwrap_or_default();
-    let interp = Interpreter::new().map_err(|e| format!("cannot start Tcl: {e:?}"))?;
+    let interp = Interp::new().map_err(|e| format!("cannot start Tcl: {e}"))?;
     let session = Rc::new(RefCell::new(Session::new(mode.clone())));
     register(&interp, session.clone())?;
-    let driver = format!(
-        "cd {}\nset ::seisfe::rc [catch {{source {}}} ::seisfe::msg]\nset ::seisfe::info [expr {{[info exists ::errorInfo] ? $::errorInfo : {{}}}}]\nset ::seisfe::code [expr {{[info exists ::errorCode] ? $::errorCode : {{}}}}]",
-        tcl_quote(&dir.display().to_string()),
-        tcl_quote(&script.display().to_string())
-    );
+    // the paths travel as variable values, never through Tcl's parser, so any character
+    // (spaces, braces, brackets, `$`) is safe
+    interp.set_var("::seisfe::dir", &dir.display().to_string())?;
+    interp.set_var("::seisfe::script", &script.display().to_string())?;
     interp
-        .run(driver.as_str())
-        .map_err(|e| format!("Tcl driver failed: {e:?}"))?;
-    let get = |v: &str| -> String { interp.get(v).map(|o| o.to_string()).unwrap_or_default() };
+        .eval(DRIVER)
+        .map_err(|e| format!("Tcl driver failed: {e}"))?;
+    let get = |v: &str| -> String { interp.get_var(v).unwrap_or_default() };
     let rc = get("::seisfe::rc");
     let ending = if rc == "0" {
         Ending::Completed

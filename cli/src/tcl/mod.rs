@@ -1,0 +1,270 @@
+//! A minimal safe binding to the system Tcl 8.6 library: one interpreter per [`Interp`],
+//! scripts evaluated with [`Interp::eval`], global variables set and read as strings, and
+//! Rust closures registered as Tcl object commands. Everything the front end needs and no
+//! more; the declarations are in [`ffi`].
+
+mod ffi;
+
+use std::ffi::{c_int, c_void, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr::{self, NonNull};
+use std::sync::Once;
+
+/// A Rust command: called with the words after the command name; `Ok` gives the words of
+/// the result (a Tcl list), `Err` raises a Tcl error with the message.
+pub type Command = dyn FnMut(Vec<String>) -> Result<Vec<String>, String>;
+
+/// A Tcl interpreter (not `Send`: Tcl ties an interpreter to the thread that created it).
+pub struct Interp {
+    raw: NonNull<ffi::TclInterp>,
+}
+
+static LIBRARY_INIT: Once = Once::new();
+
+/// A C string of `s`, or an error naming `what` when `s` holds a NUL byte.
+fn c_string(s: &str, what: &str) -> Result<CString, String> {
+    CString::new(s).map_err(|_| format!("{what} contains a NUL character"))
+}
+
+/// `s` as a new Tcl string object (reference count 0).
+fn new_string_obj(s: &str) -> Result<*mut ffi::TclObj, String> {
+    let len = c_int::try_from(s.len()).map_err(|_| "string too long for Tcl".to_string())?;
+    // SAFETY: `s` is valid for `len` bytes for the duration of the call, and Tcl copies
+    // them into the new object.
+    Ok(unsafe { ffi::Tcl_NewStringObj(s.as_ptr().cast(), len) })
+}
+
+/// The string of a Tcl object.
+///
+/// # Safety
+/// `obj` must point to a live Tcl object.
+unsafe fn obj_string(obj: *mut ffi::TclObj) -> String {
+    let mut len: c_int = 0;
+    // SAFETY: the caller guarantees `obj` is live; Tcl returns a pointer to its string
+    // representation, valid for `len` bytes while the object is unchanged (we copy it
+    // before returning).
+    let bytes = unsafe { ffi::Tcl_GetStringFromObj(obj, &mut len) };
+    if bytes.is_null() || len <= 0 {
+        return String::new();
+    }
+    // SAFETY: Tcl guarantees `bytes` points to `len` initialised bytes (see above).
+    let slice = unsafe { std::slice::from_raw_parts(bytes.cast::<u8>(), len as usize) };
+    String::from_utf8_lossy(slice).into_owned()
+}
+
+/// Calls the boxed [`Command`] behind `client_data` with the command's words.
+///
+/// # Safety
+/// Called by Tcl only, with the `client_data` given to `Tcl_CreateObjCommand` (a leaked
+/// `Box<Box<Command>>` that stays alive until [`delete_command`]) and `objc` live objects in
+/// `objv`.
+unsafe extern "C" fn call_command(
+    client_data: *mut c_void,
+    interp: *mut ffi::TclInterp,
+    objc: c_int,
+    objv: *const *mut ffi::TclObj,
+) -> c_int {
+    // SAFETY: Tcl passes `objc >= 1` live objects (the command name first).
+    let objs = unsafe { std::slice::from_raw_parts(objv, objc.max(0) as usize) };
+    let words: Vec<String> = objs
+        .iter()
+        .skip(1)
+        // SAFETY: every element of `objv` is a live object for the duration of the call.
+        .map(|&o| unsafe { obj_string(o) })
+        .collect();
+    // SAFETY: `client_data` is the `Box<Command>` leaked in `create_command`, alive until
+    // Tcl calls `delete_command`, which it does not do while the command runs; Tcl runs
+    // this interpreter on one thread, so no other reference to it exists now.
+    let command = unsafe { &mut *client_data.cast::<Box<Command>>() };
+    let outcome = catch_unwind(AssertUnwindSafe(|| command(words)))
+        .unwrap_or_else(|_| Err("internal error: the command panicked".to_string()));
+    let (code, result) = match outcome {
+        Ok(list) => (ffi::TCL_OK, list_obj(&list)),
+        Err(message) => (ffi::TCL_ERROR, new_string_obj(&message)),
+    };
+    match result {
+        // SAFETY: `interp` is the live interpreter running this command; `obj` is a new
+        // object whose reference Tcl takes.
+        Ok(obj) => unsafe { ffi::Tcl_SetObjResult(interp, obj) },
+        Err(_) => return ffi::TCL_ERROR,
+    }
+    code
+}
+
+/// A new Tcl list object of `words` (reference count 0).
+fn list_obj(words: &[String]) -> Result<*mut ffi::TclObj, String> {
+    let elements = words
+        .iter()
+        .map(|w| new_string_obj(w))
+        .collect::<Result<Vec<_>, _>>()?;
+    let n = c_int::try_from(elements.len()).map_err(|_| "list too long for Tcl".to_string())?;
+    // SAFETY: `elements` holds `n` live objects (reference count 0); the list takes a
+    // reference to each.
+    Ok(unsafe { ffi::Tcl_NewListObj(n, elements.as_ptr()) })
+}
+
+/// Frees the closure of a command when Tcl deletes the command (or the interpreter).
+///
+/// # Safety
+/// Called by Tcl once, with the `client_data` leaked in `create_command`.
+unsafe extern "C" fn delete_command(client_data: *mut c_void) {
+    // SAFETY: `client_data` came from `Box::into_raw` in `create_command` and Tcl calls
+    // the delete procedure exactly once, after the last call of the command.
+    drop(unsafe { Box::from_raw(client_data.cast::<Box<Command>>()) });
+}
+
+impl Interp {
+    /// A new interpreter with Tcl's standard library initialised (`Tcl_Init`: `init.tcl`
+    /// is sourced, so `auto_path`, `clock`, `parray`, ... are there as in `tclsh`).
+    pub fn new() -> Result<Self, String> {
+        LIBRARY_INIT.call_once(|| {
+            let exe = std::env::current_exe()
+                .ok()
+                .and_then(|p| CString::new(p.to_string_lossy().into_owned()).ok());
+            let argv0 = exe.as_ref().map_or(ptr::null(), |c| c.as_ptr());
+            // SAFETY: `argv0` is NULL or a NUL-terminated string alive during the call
+            // (Tcl copies it); called once per process before any interpreter exists.
+            unsafe { ffi::Tcl_FindExecutable(argv0) };
+        });
+        // SAFETY: the library is initialised above; the call has no other precondition.
+        let raw = NonNull::new(unsafe { ffi::Tcl_CreateInterp() })
+            .ok_or_else(|| "Tcl_CreateInterp failed".to_string())?;
+        let interp = Interp { raw };
+        // SAFETY: `raw` is the live interpreter just created.
+        if unsafe { ffi::Tcl_Init(interp.raw.as_ptr()) } != ffi::TCL_OK {
+            return Err(format!("Tcl_Init failed: {}", interp.result()));
+        }
+        Ok(interp)
+    }
+
+    /// The interpreter's current result as a string.
+    fn result(&self) -> String {
+        // SAFETY: `self.raw` is live; the result object is owned by the interpreter and
+        // read before anything else runs in it.
+        unsafe { obj_string(ffi::Tcl_GetObjResult(self.raw.as_ptr())) }
+    }
+
+    /// Evaluates `script` at the current level (global when called from Rust); the result,
+    /// or Tcl's error message.
+    pub fn eval(&self, script: &str) -> Result<String, String> {
+        let len = c_int::try_from(script.len()).map_err(|_| "script too long".to_string())?;
+        // SAFETY: `self.raw` is live and `script` is valid for `len` bytes during the call
+        // (an explicit length: no NUL terminator needed).
+        let code = unsafe { ffi::Tcl_EvalEx(self.raw.as_ptr(), script.as_ptr().cast(), len, 0) };
+        let result = self.result();
+        if code == ffi::TCL_OK {
+            Ok(result)
+        } else {
+            Err(result)
+        }
+    }
+
+    /// Sets the global variable `name` to `value`, verbatim: no quoting or substitution,
+    /// so any string (spaces, braces, brackets, `$`) arrives unchanged.
+    pub fn set_var(&self, name: &str, value: &str) -> Result<(), String> {
+        let cname = c_string(name, "variable name")?;
+        let obj = new_string_obj(value)?;
+        // SAFETY: `self.raw` is live, `cname` NUL-terminated, `obj` a new object whose
+        // reference Tcl takes (or frees when the set fails).
+        let set = unsafe {
+            ffi::Tcl_SetVar2Ex(
+                self.raw.as_ptr(),
+                cname.as_ptr(),
+                ptr::null(),
+                obj,
+                ffi::TCL_GLOBAL_ONLY | ffi::TCL_LEAVE_ERR_MSG,
+            )
+        };
+        if set.is_null() {
+            Err(self.result())
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The value of the global variable `name`, `None` when it does not exist.
+    pub fn get_var(&self, name: &str) -> Option<String> {
+        let cname = c_string(name, "variable name").ok()?;
+        // SAFETY: `self.raw` is live and `cname` NUL-terminated; the returned object is
+        // owned by the variable and read at once.
+        let obj = unsafe {
+            ffi::Tcl_GetVar2Ex(
+                self.raw.as_ptr(),
+                cname.as_ptr(),
+                ptr::null(),
+                ffi::TCL_GLOBAL_ONLY,
+            )
+        };
+        // SAFETY: a non-null `obj` is the variable's live value.
+        (!obj.is_null()).then(|| unsafe { obj_string(obj) })
+    }
+
+    /// Registers `command` as the Tcl command `name` (it lives as long as the command).
+    pub fn create_command(
+        &self,
+        name: &str,
+        command: impl FnMut(Vec<String>) -> Result<Vec<String>, String> + 'static,
+    ) -> Result<(), String> {
+        let cname = c_string(name, "command name")?;
+        let boxed: Box<Box<Command>> = Box::new(Box::new(command));
+        let client_data = Box::into_raw(boxed).cast::<c_void>();
+        // SAFETY: `self.raw` is live and `cname` NUL-terminated (Tcl copies it);
+        // `client_data` is a leaked box that `delete_command` frees exactly once, and
+        // `call_command` matches `Tcl_ObjCmdProc`.
+        unsafe {
+            ffi::Tcl_CreateObjCommand(
+                self.raw.as_ptr(),
+                cname.as_ptr(),
+                call_command,
+                client_data,
+                Some(delete_command),
+            );
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Interp {
+    fn drop(&mut self) {
+        // SAFETY: `self.raw` is live and deleted once here; Tcl calls the delete procedure
+        // of every command, freeing their closures.
+        unsafe { ffi::Tcl_DeleteInterp(self.raw.as_ptr()) };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variables_arrive_verbatim() {
+        let interp = Interp::new().unwrap();
+        let odd = "a {b [c] $d \\ \"e\" } {";
+        interp.set_var("v", odd).unwrap();
+        assert_eq!(
+            interp.eval("string length $v").unwrap(),
+            odd.len().to_string()
+        );
+        assert_eq!(interp.get_var("v").unwrap(), odd);
+        assert_eq!(interp.get_var("no_such_variable"), None);
+    }
+
+    #[test]
+    fn commands_get_words_and_return_lists_or_errors() {
+        let interp = Interp::new().unwrap();
+        interp
+            .create_command("join_words", |w| match w.as_slice() {
+                [] => Err("no words".to_string()),
+                _ => Ok(vec![w.join("+"), "x y".to_string()]),
+            })
+            .unwrap();
+        assert_eq!(
+            interp.eval("join_words 1 {2 3} 4").unwrap(),
+            "{1+2 3+4} {x y}"
+        );
+        assert_eq!(interp.eval("llength [join_words a]").unwrap(), "2");
+        assert_eq!(interp.eval("join_words"), Err("no words".to_string()));
+        assert_eq!(interp.eval("expr {6 * 7}").unwrap(), "42");
+        assert!(interp.eval("expr {").is_err());
+    }
+}
