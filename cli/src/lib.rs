@@ -7,11 +7,14 @@
 //! [`seisfe::kernel::Domain`] and analyses it. See `README.md` for the compatibility table.
 //!
 //! The `seisfe` binary: `seisfe run model.tcl [--out DIR]`, `seisfe check model.tcl`,
-//! `seisfe motions info FILE`, `seisfe validate list|run ...`. Exit codes: 0 ok, 1 analysis
+//! `seisfe compatibility`, `seisfe motions info FILE`, `seisfe validate list|run ...`; a
+//! downstream binary runs the same CLI with its own components registered through
+//! [`main_with`]. Exit codes: 0 ok, 1 analysis
 //! failed, 2 bad input.
 #![warn(missing_docs)]
 
-pub mod args;
+mod app;
+mod build_context;
 pub mod check;
 pub mod commands;
 pub mod error;
@@ -22,6 +25,10 @@ pub mod session;
 pub mod tcl;
 pub mod tcl_front;
 
+pub use app::main_with;
 pub use error::CliError;
+/// The argument parser (from the registry crate).
+pub use seisfe_registry::args;
+pub use seisfe_registry::Registry;
 pub use session::{Reply, RunMode, Session};
 pub use tcl_front::{run_script, Ending, Outcome};

@@ -43,7 +43,7 @@ impl Recording {
     /// Adds a command that succeeded; `opens_block` when it returned a body to evaluate
     /// (its last word, the body, is then left out: its commands are recorded inside).
     pub fn record(&mut self, name: &str, mut words: Vec<String>, opens_block: bool) {
-        if name == "__endbody" {
+        if name == crate::session::END_BODY {
             if let Some(done) = self.open.pop() {
                 self.push(done);
             }

@@ -2,12 +2,19 @@
 //! analysis strategy) and the dispatch of every command to its handler.
 
 use crate::args::Args;
-use crate::commands::{analysis, element, load, material, model, query, recorder};
+use crate::commands::table::COMMANDS;
+use crate::commands::{analysis, element, load, material, recorder};
 use crate::error::CliError;
 use crate::recording::Recording;
 use seisfe::kernel::{Domain, NodalLoad, Section, TimeSeries, UniaxialMaterial};
+use seisfe_registry::Registry;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
+use std::sync::Arc;
+
+/// The internal command that closes a block (`pattern ... { }`, `section Fiber ... { }`)
+/// after the front end has run its commands.
+pub const END_BODY: &str = "__endbody";
 
 /// What a command gives back to Tcl.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,7 +60,7 @@ pub struct RunStats {
 }
 
 /// How the script is run.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct RunMode {
     /// Folder that relative recorder paths are resolved against.
     pub out_dir: PathBuf,
@@ -63,6 +70,8 @@ pub struct RunMode {
     pub progress: bool,
     /// Record the commands carried out (`seisfe convert`).
     pub record: bool,
+    /// The elements, materials and sections scripts may name.
+    pub registry: Arc<Registry>,
 }
 
 /// Everything an OpenSees script defines.
@@ -185,7 +194,8 @@ impl Session {
         Ok(())
     }
 
-    /// Runs one OpenSees command (and records it when recording).
+    /// Runs one OpenSees command of [`COMMANDS`] (and records it when recording);
+    /// [`END_BODY`] closes the open block.
     pub fn dispatch(&mut self, name: &str, words: Vec<String>) -> Result<Reply, CliError> {
         let Some(_) = self.recording else {
             return self.run_command(name, words);
@@ -198,56 +208,13 @@ impl Session {
     }
 
     fn run_command(&mut self, name: &str, words: Vec<String>) -> Result<Reply, CliError> {
-        let mut a = Args::new(name, words);
-        let a = &mut a;
-        match name {
-            "model" => model::model(self, a),
-            "node" => model::node(self, a),
-            "mass" => model::mass(self, a),
-            "fix" => model::fix(self, a),
-            "fixX" | "fixY" | "fixZ" => model::fix_coord(self, a, name),
-            "equalDOF" => model::equal_dof(self, a),
-            "rigidLink" => model::rigid_link(self, a),
-            "rigidDiaphragm" => model::rigid_diaphragm(self, a),
-            "uniaxialMaterial" => material::uniaxial(self, a),
-            "section" => material::section(self, a),
-            "patch" | "layer" | "fiber" => material::fiber_part(self, a, name),
-            "geomTransf" => element::geom_transf(self, a),
-            "beamIntegration" => element::beam_integration(self, a),
-            "element" => element::element(self, a),
-            "timeSeries" => load::time_series(self, a),
-            "pattern" => load::pattern(self, a),
-            "load" => load::load(self, a),
-            "sp" => load::sp(self, a),
-            "groundMotion" => load::ground_motion(self, a),
-            "imposedMotion" | "imposedSupportMotion" => load::imposed_motion(self, a),
-            "rayleigh" => load::rayleigh(self, a),
-            "recorder" => recorder::recorder(self, a),
-            "record" => recorder::record_now(self, a),
-            "constraints" | "numberer" | "system" | "test" | "algorithm" | "integrator"
-            | "analysis" => analysis::strategy_command(self, a, name),
-            "analyze" => analysis::analyze(self, a),
-            "eigen" => analysis::eigen(self, a),
-            "loadConst" => analysis::load_const(self, a),
-            "setTime" => analysis::set_time(self, a),
-            "getTime" => analysis::get_time(self, a),
-            "testIter" | "testNorm" => analysis::test_info(self, a, name),
-            "wipeAnalysis" => analysis::wipe_analysis(self, a),
-            "wipe" => {
-                self.wipe()?;
-                Ok(Reply::empty())
-            }
-            "__endbody" => self.end_body(),
-            "nodeDisp" | "nodeVel" | "nodeAccel" | "nodeReaction" => {
-                query::node_value_cmd(self, a, name)
-            }
-            "nodeCoord" => query::node_coord(self, a),
-            "eleResponse" => query::ele_response(self, a),
-            "reactions" => query::reactions(self, a),
-            "remove" => query::remove(self, a),
-            "print" => query::print(self, a),
-            other => Err(CliError::input(other, "unknown OpenSees command")),
+        if name == END_BODY {
+            return self.end_body();
         }
+        let command = COMMANDS
+            .get(name)
+            .ok_or_else(|| CliError::input(name, "unknown OpenSees command"))?;
+        (command.run)(self, &mut Args::new(name, words))
     }
 
     fn end_body(&mut self) -> Result<Reply, CliError> {
@@ -259,60 +226,3 @@ impl Session {
         Ok(Reply::empty())
     }
 }
-
-/// The OpenSees commands this front end registers in Tcl.
-pub const COMMANDS: &[&str] = &[
-    "model",
-    "node",
-    "mass",
-    "fix",
-    "fixX",
-    "fixY",
-    "fixZ",
-    "equalDOF",
-    "rigidLink",
-    "rigidDiaphragm",
-    "uniaxialMaterial",
-    "section",
-    "patch",
-    "layer",
-    "fiber",
-    "geomTransf",
-    "beamIntegration",
-    "element",
-    "timeSeries",
-    "pattern",
-    "load",
-    "sp",
-    "groundMotion",
-    "imposedMotion",
-    "imposedSupportMotion",
-    "rayleigh",
-    "recorder",
-    "record",
-    "constraints",
-    "numberer",
-    "system",
-    "test",
-    "algorithm",
-    "integrator",
-    "analysis",
-    "analyze",
-    "eigen",
-    "loadConst",
-    "setTime",
-    "getTime",
-    "testIter",
-    "testNorm",
-    "wipeAnalysis",
-    "wipe",
-    "nodeDisp",
-    "nodeVel",
-    "nodeAccel",
-    "nodeReaction",
-    "nodeCoord",
-    "eleResponse",
-    "reactions",
-    "remove",
-    "print",
-];

@@ -2,7 +2,8 @@
 //! in [`crate::tcl`]) in which every OpenSees command is a Tcl procedure forwarding its words to the
 //! [`Session`]. Tcl itself provides `set`, `expr`, `proc`, `foreach`, `source`, `puts`, ...
 
-use crate::session::{Reply, RunMode, Session, COMMANDS};
+use crate::commands::table::COMMANDS;
+use crate::session::{Reply, RunMode, Session};
 use crate::tcl::Interp;
 use std::cell::RefCell;
 use std::path::Path;
@@ -68,7 +69,7 @@ fn register(interp: &Interp, session: Rc<RefCell<Session>>) -> Result<(), String
         })
     })?;
     interp.eval(GLUE)?;
-    for c in COMMANDS {
+    for c in COMMANDS.commands().iter().map(|c| c.name) {
         interp.eval(&format!(
             "proc ::{c} args {{ ::seisfe::reply [::seisfe::native {c} {{*}}$args] }}"
         ))?;

@@ -1,15 +1,12 @@
-//! `uniaxialMaterial` (every seisfe material under its OpenSees name and argument order),
-//! `section Elastic|Fiber|Aggregator` and the fiber-section parts `patch`, `layer`, `fiber`.
+//! `uniaxialMaterial` and `section` (every type of the registry, looked up by its OpenSees
+//! name) and the fiber-section parts `patch`, `layer`, `fiber`.
 
 use crate::args::Args;
 use crate::error::{CliError, Context};
 use crate::session::{Reply, Session};
-use seisfe::kernel::{Section, SectionCode, UniaxialMaterial};
-use seisfe::materials::{
-    Concrete01, Concrete02, Elastic, ElasticBilin, ElasticMultiLinear, ElasticPP, ElasticPPGap,
-    Fiber, FiberSection2d, FiberSection3d, Layer, Parallel, Patch, SectionAggregator, Steel01,
-    Steel02, Viscous, ENT,
-};
+use seisfe::kernel::{Section, UniaxialMaterial};
+use seisfe::materials::{Fiber, FiberSection2d, FiberSection3d, Layer, Patch};
+use seisfe_registry::SectionDef;
 
 /// A `section Fiber` whose body is being evaluated.
 #[derive(Debug)]
@@ -50,172 +47,24 @@ pub fn section_by_tag(
     Ok(m)
 }
 
-fn boxed<M: UniaxialMaterial + 'static>(
-    m: Result<M, seisfe::kernel::MaterialError>,
-    cmd: &str,
-) -> Result<Box<dyn UniaxialMaterial>, CliError> {
-    Ok(Box::new(m.ctx(cmd)?))
-}
-
-/// `uniaxialMaterial type tag args...`.
+/// `uniaxialMaterial type tag args...`: the factory registered under `type` builds it.
 pub fn uniaxial(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let kind = a.word("matType")?;
     let tag = a.tag("matTag")?;
-    let cmd = format!("uniaxialMaterial {kind} {tag}");
-    a.rename(cmd.clone());
-    let m: Box<dyn UniaxialMaterial> = match kind.as_str() {
-        "Elastic" => {
-            let e = a.f64("E")?;
-            let eta = a.opt_f64("eta", 0.0)?;
-            if a.next_is_number() {
-                return Err(a.error("a different compression modulus Eneg is not supported"));
-            }
-            boxed(Elastic::with_damping(e, eta), &cmd)?
-        }
-        "ElasticPP" => {
-            let e = a.f64("E")?;
-            let epsy_p = a.f64("epsyP")?;
-            if a.next_is_number() {
-                let epsy_n = a.f64("epsyN")?;
-                let eps0 = a.opt_f64("eps0", 0.0)?;
-                boxed(ElasticPP::asymmetric(e, epsy_p, epsy_n, eps0), &cmd)?
-            } else {
-                boxed(ElasticPP::new(e, epsy_p), &cmd)?
-            }
-        }
-        "ElasticPPGap" => {
-            let e = a.f64("E")?;
-            let fy = a.f64("Fy")?;
-            let gap = a.f64("gap")?;
-            let eta = a.opt_f64("eta", 0.0)?;
-            let damage = match a.opt_word().as_deref() {
-                None => false,
-                Some("damage") => true,
-                Some("noDamage") => false,
-                Some(other) => return Err(a.unknown_option(other)),
-            };
-            boxed(ElasticPPGap::with_hardening(e, fy, gap, eta, damage), &cmd)?
-        }
-        "Steel01" => {
-            let (fy, e0, b) = (a.f64("Fy")?, a.f64("E0")?, a.f64("b")?);
-            if a.next_is_number() {
-                let v = a.f64s("a1..a4", 4)?;
-                boxed(
-                    Steel01::with_isotropic(fy, e0, b, [v[0], v[1], v[2], v[3]]),
-                    &cmd,
-                )?
-            } else {
-                boxed(Steel01::new(fy, e0, b), &cmd)?
-            }
-        }
-        "Steel02" => {
-            let (fy, e0, b) = (a.f64("Fy")?, a.f64("E0")?, a.f64("b")?);
-            let rest = a.numbers("parameter")?;
-            match rest.as_slice() {
-                [] => boxed(Steel02::new(fy, e0, b), &cmd)?,
-                [r0, c1, c2] => boxed(Steel02::with_transition(fy, e0, b, *r0, *c1, *c2), &cmd)?,
-                [r0, c1, c2, a1, a2, a3, a4] => boxed(
-                    Steel02::with_isotropic(fy, e0, b, *r0, *c1, *c2, [*a1, *a2, *a3, *a4], 0.0),
-                    &cmd,
-                )?,
-                [r0, c1, c2, a1, a2, a3, a4, sig] => boxed(
-                    Steel02::with_isotropic(fy, e0, b, *r0, *c1, *c2, [*a1, *a2, *a3, *a4], *sig),
-                    &cmd,
-                )?,
-                _ => {
-                    return Err(a.error(format!(
-                        "expected 3, 6, 10 or 11 numbers, got {}",
-                        3 + rest.len()
-                    )))
-                }
-            }
-        }
-        "Concrete01" => {
-            let v = a.f64s("fpc epsc0 fpcu epsU", 4)?;
-            boxed(Concrete01::new(v[0], v[1], v[2], v[3]), &cmd)?
-        }
-        "Concrete02" => {
-            let v = a.f64s("fpc epsc0 fpcu epsU", 4)?;
-            if a.next_is_number() {
-                let t = a.f64s("lambda ft Ets", 3)?;
-                boxed(
-                    Concrete02::with_tension(v[0], v[1], v[2], v[3], t[0], t[1], t[2]),
-                    &cmd,
-                )?
-            } else {
-                boxed(Concrete02::new(v[0], v[1], v[2], v[3]), &cmd)?
-            }
-        }
-        "ENT" => boxed(ENT::new(a.f64("E")?), &cmd)?,
-        "Viscous" => {
-            let (c, alpha) = (a.f64("C")?, a.f64("alpha")?);
-            if a.next_is_number() {
-                boxed(Viscous::with_min_vel(c, alpha, a.f64("minVel")?), &cmd)?
-            } else {
-                boxed(Viscous::new(c, alpha), &cmd)?
-            }
-        }
-        "ElasticBilin" => {
-            let v = a.numbers("parameter")?;
-            match v.as_slice() {
-                [e1, e2, eps2] => boxed(ElasticBilin::new(*e1, *e2, *eps2), &cmd)?,
-                [e1p, e2p, eps2p, e1n, e2n, eps2n] => boxed(
-                    ElasticBilin::asymmetric(*e1p, *e2p, *eps2p, *e1n, *e2n, *eps2n),
-                    &cmd,
-                )?,
-                _ => return Err(a.error(format!("expected 3 or 6 numbers, got {}", v.len()))),
-            }
-        }
-        "ElasticMultiLinear" => {
-            let eta = a.opt_f64("eta", 0.0)?;
-            let (mut strain, mut stress) = (Vec::new(), Vec::new());
-            while let Some(opt) = a.opt_word() {
-                match opt.as_str() {
-                    "-strain" => strain = a.numbers("strain")?,
-                    "-stress" => stress = a.numbers("stress")?,
-                    other => return Err(a.unknown_option(other)),
-                }
-            }
-            boxed(
-                ElasticMultiLinear::with_damping(&strain, &stress, eta),
-                &cmd,
-            )?
-        }
-        "Parallel" => {
-            let tags = a.tags("matTag")?;
-            if let Some(opt) = a.opt_word() {
-                return Err(a.error(format!("option '{opt}' is not supported yet")));
-            }
-            let mut mats = Vec::with_capacity(tags.len());
-            for t in tags {
-                mats.push(material_by_tag(s, t, &cmd)?);
-            }
-            boxed(Parallel::new(mats), &cmd)?
-        }
-        other => {
-            return Err(CliError::input(
-                "uniaxialMaterial",
-                format!("unknown or unsupported material type '{other}'"),
-            ))
-        }
-    };
+    a.rename(format!("uniaxialMaterial {kind} {tag}"));
+    let registry = s.mode.registry.clone();
+    let entry = registry.material(&kind).ok_or_else(|| {
+        CliError::input(
+            "uniaxialMaterial",
+            format!("unknown or unsupported material type '{kind}'"),
+        )
+    })?;
+    let m = (entry.build)(s, a)?;
     a.finish()?;
     if s.materials.insert(tag, m).is_some() {
         return Err(a.error(format!("uniaxialMaterial {tag} is already defined")));
     }
     Ok(Reply::empty())
-}
-
-fn section_code(word: &str, a: &Args) -> Result<SectionCode, CliError> {
-    Ok(match word {
-        "P" => SectionCode::P,
-        "Mz" => SectionCode::Mz,
-        "My" => SectionCode::My,
-        "Vy" => SectionCode::Vy,
-        "Vz" => SectionCode::Vz,
-        "T" => SectionCode::T,
-        other => return Err(a.error(format!("unknown section code '{other}'"))),
-    })
 }
 
 fn insert_section(
@@ -230,75 +79,34 @@ fn insert_section(
     Ok(())
 }
 
-/// `section Elastic|Fiber|Aggregator tag ...`.
+/// `section type tag ...`: the factory registered under `type` builds the section, or
+/// opens the block of a fiber section.
 pub fn section(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let kind = a.word("secType")?;
     let tag = a.tag("secTag")?;
-    let cmd = format!("section {kind} {tag}");
-    a.rename(cmd.clone());
-    let ndm = s.domain("section")?.ndm();
-    match kind.as_str() {
-        "Elastic" => {
-            let sec: Box<dyn Section> = if ndm == 3 {
-                let v = a.f64s("E A Iz Iy G J", 6)?;
-                Box::new(
-                    seisfe::materials::ElasticSection3d::new(v[0], v[1], v[2], v[3], v[4], v[5])
-                        .ctx(&cmd)?,
-                )
-            } else {
-                let v = a.f64s("E A Iz", 3)?;
-                Box::new(seisfe::materials::ElasticSection2d::new(v[0], v[1], v[2]).ctx(&cmd)?)
-            };
+    a.rename(format!("section {kind} {tag}"));
+    s.domain("section")?;
+    let registry = s.mode.registry.clone();
+    let entry = registry.section(&kind).ok_or_else(|| {
+        CliError::input(
+            "section",
+            format!("unknown or unsupported section type '{kind}'"),
+        )
+    })?;
+    match (entry.build)(s, a)? {
+        SectionDef::Built(sec) => {
             a.finish()?;
             insert_section(s, a, tag, sec)?;
             Ok(Reply::empty())
         }
-        "Fiber" | "fiberSec" => {
-            let mut gj = None;
-            let mut body = None;
-            while let Some(w) = a.opt_word() {
-                match w.as_str() {
-                    "-GJ" => gj = Some(a.f64("GJ")?),
-                    "-torsion" => {
-                        return Err(a.error("option '-torsion' is not supported yet (use -GJ)"))
-                    }
-                    _ if a.is_empty() => body = Some(w),
-                    other => return Err(a.unknown_option(other)),
-                }
-            }
+        SectionDef::Fibers { gj, body } => {
             s.pending_section = Some(PendingFiberSection {
                 tag,
                 gj,
                 fibers: Vec::new(),
             });
-            match body {
-                Some(b) => Ok(Reply::Body(b)),
-                None => Err(a.error("missing the { patch/layer/fiber ... } body")),
-            }
+            Ok(Reply::Body(body))
         }
-        "Aggregator" => {
-            let mut mats = Vec::new();
-            let mut base = None;
-            while let Some(w) = a.opt_word() {
-                if w == "-section" {
-                    let t = a.tag("secTag")?;
-                    base = Some(section_by_tag(s, t, &cmd)?);
-                } else {
-                    let mtag = w
-                        .parse::<u32>()
-                        .map_err(|_| a.error(format!("expected a material tag, got '{w}'")))?;
-                    let code = section_code(&a.word("code")?, a)?;
-                    mats.push((material_by_tag(s, mtag, &cmd)?, code));
-                }
-            }
-            let sec = SectionAggregator::new(base, mats).ctx(&cmd)?;
-            insert_section(s, a, tag, Box::new(sec))?;
-            Ok(Reply::empty())
-        }
-        other => Err(CliError::input(
-            "section",
-            format!("unknown or unsupported section type '{other}'"),
-        )),
     }
 }
 

@@ -8,3 +8,4 @@ pub mod model;
 pub mod path_time;
 pub mod query;
 pub mod recorder;
+pub mod table;

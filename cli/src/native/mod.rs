@@ -4,20 +4,20 @@
 
 pub mod schema;
 
+use crate::commands::table::COMMANDS;
 use crate::recording::{Recorded, Recording};
-use crate::session::{Reply, RunMode, Session};
+use crate::session::{Reply, RunMode, Session, END_BODY};
 use crate::tcl_front::{run_script, Ending, Outcome};
 use schema::{CommandWords, NativeCommand};
+use seisfe_registry::Registry;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Whether `path` names a native model file (`.toml`).
 pub fn is_native(path: &Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
 }
-
-/// Commands that take a block (`pattern Plain`, `section Fiber`).
-const BLOCK_COMMANDS: &[&str] = &["pattern", "section"];
 
 fn error_at(message: String, line: usize) -> Ending {
     Ending::Error {
@@ -29,7 +29,8 @@ fn error_at(message: String, line: usize) -> Ending {
 fn replay(session: &mut Session, commands: &[NativeCommand]) -> Ending {
     for c in commands {
         let mut words = c.words.clone();
-        if c.body.is_some() && !BLOCK_COMMANDS.contains(&c.name.as_str()) {
+        let block = COMMANDS.get(&c.name).is_some_and(|e| e.block);
+        if c.body.is_some() && !block {
             return error_at(format!("{}: takes no body", c.name), c.line);
         }
         if c.body.is_some() {
@@ -46,7 +47,7 @@ fn replay(session: &mut Session, commands: &[NativeCommand]) -> Ending {
                 if end != Ending::Completed {
                     return end;
                 }
-                if let Err(e) = session.dispatch("__endbody", Vec::new()) {
+                if let Err(e) = session.dispatch(END_BODY, Vec::new()) {
                     return error_at(e.to_string(), c.line);
                 }
             }
@@ -105,10 +106,10 @@ fn absolute_inputs(commands: &mut [Recorded], dir: &Path) {
     }
 }
 
-/// Runs the Tcl script at `script` (analyses included, recorder files into a scratch
+/// Runs the Tcl script at `script` with the components of `registry` (analyses included, recorder files into a scratch
 /// folder that is removed) and returns the native model file of the commands it carried
 /// out. Fails with the script's one-line error when the script fails.
-pub fn convert(script: &Path) -> Result<String, String> {
+pub fn convert(script: &Path, registry: Arc<Registry>) -> Result<String, String> {
     let scratch = std::env::temp_dir().join(format!("seisfe-convert-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).map_err(|e| format!("scratch folder: {e}"))?;
     let mode = RunMode {
@@ -116,6 +117,7 @@ pub fn convert(script: &Path) -> Result<String, String> {
         check_only: false,
         progress: false,
         record: true,
+        registry,
     };
     let outcome = run_script(script, mode);
     let _ = std::fs::remove_dir_all(&scratch);

@@ -1,6 +1,11 @@
 //! A downstream crate extending seisfe: a new material ([`CubicSpring`], a Duffing-type
 //! nonlinear elastic law) and a new element ([`GroundSpring`], one node tied to the ground by
-//! a uniaxial material), written against the public traits of `seisfe::kernel` only.
+//! a uniaxial material), written against the public traits of `seisfe::kernel` only, and
+//! both registered by name ([`registry`]) for the seisfe CLI of this crate's binary
+//! (`cargo run -p seisfe-example-custom-element -- run examples/custom-element/model.tcl`).
+
+mod registry;
+pub use registry::registry;
 
 use faer::MatMut;
 use seisfe::kernel::{

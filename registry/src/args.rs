@@ -1,7 +1,7 @@
 //! A cursor over the words of one OpenSees command, with typed readers that name the
 //! command and the argument in their errors.
 
-use crate::error::CliError;
+use crate::error::Error;
 
 /// The arguments of one command (the command word itself excluded).
 #[derive(Clone, Debug)]
@@ -38,8 +38,8 @@ impl Args {
     }
 
     /// An input error of this command.
-    pub fn error(&self, message: impl Into<String>) -> CliError {
-        CliError::input(&self.command, message)
+    pub fn error(&self, message: impl Into<String>) -> Error {
+        Error::input(&self.command, message)
     }
 
     /// Words not yet read.
@@ -63,7 +63,7 @@ impl Args {
     }
 
     /// The next word, required.
-    pub fn word(&mut self, what: &str) -> Result<String, CliError> {
+    pub fn word(&mut self, what: &str) -> Result<String, Error> {
         match self.words.get(self.pos) {
             Some(w) => {
                 self.pos += 1;
@@ -83,14 +83,14 @@ impl Args {
     }
 
     /// The next word as a finite number.
-    pub fn f64(&mut self, what: &str) -> Result<f64, CliError> {
+    pub fn f64(&mut self, what: &str) -> Result<f64, Error> {
         let w = self.word(what)?;
         parse_number(&w)
             .ok_or_else(|| self.error(format!("'{what}' must be a finite number, got '{w}'")))
     }
 
     /// The next word as a number when one follows, else `default`.
-    pub fn opt_f64(&mut self, what: &str, default: f64) -> Result<f64, CliError> {
+    pub fn opt_f64(&mut self, what: &str, default: f64) -> Result<f64, Error> {
         if self.next_is_number() {
             self.f64(what)
         } else {
@@ -99,7 +99,7 @@ impl Args {
     }
 
     /// The next word as a non-negative integer (a tag, a count).
-    pub fn usize(&mut self, what: &str) -> Result<usize, CliError> {
+    pub fn usize(&mut self, what: &str) -> Result<usize, Error> {
         let w = self.word(what)?;
         match parse_number(&w) {
             Some(v) if v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64 => Ok(v as usize),
@@ -110,12 +110,12 @@ impl Args {
     }
 
     /// The next word as a tag.
-    pub fn tag(&mut self, what: &str) -> Result<u32, CliError> {
+    pub fn tag(&mut self, what: &str) -> Result<u32, Error> {
         Ok(self.usize(what)? as u32)
     }
 
     /// A 1-based DOF or direction turned 0-based, checked against `max`.
-    pub fn dof(&mut self, what: &str, max: usize) -> Result<usize, CliError> {
+    pub fn dof(&mut self, what: &str, max: usize) -> Result<usize, Error> {
         let d = self.usize(what)?;
         if d == 0 || d > max {
             return Err(self.error(format!("'{what}' must be in 1..={max}, got {d}")));
@@ -124,12 +124,12 @@ impl Args {
     }
 
     /// `n` numbers.
-    pub fn f64s(&mut self, what: &str, n: usize) -> Result<Vec<f64>, CliError> {
+    pub fn f64s(&mut self, what: &str, n: usize) -> Result<Vec<f64>, Error> {
         (0..n).map(|_| self.f64(what)).collect()
     }
 
     /// Numbers up to the next non-number (or the end).
-    pub fn numbers(&mut self, what: &str) -> Result<Vec<f64>, CliError> {
+    pub fn numbers(&mut self, what: &str) -> Result<Vec<f64>, Error> {
         let mut out = Vec::new();
         while self.next_is_number() {
             out.push(self.f64(what)?);
@@ -138,7 +138,7 @@ impl Args {
     }
 
     /// Tags up to the next non-number (or the end).
-    pub fn tags(&mut self, what: &str) -> Result<Vec<u32>, CliError> {
+    pub fn tags(&mut self, what: &str) -> Result<Vec<u32>, Error> {
         let mut out = Vec::new();
         while self.next_is_number() {
             out.push(self.tag(what)?);
@@ -147,7 +147,7 @@ impl Args {
     }
 
     /// Fails if words are left (too many arguments).
-    pub fn finish(&self) -> Result<(), CliError> {
+    pub fn finish(&self) -> Result<(), Error> {
         match self.peek() {
             None => Ok(()),
             Some(w) => Err(self.error(format!(
@@ -158,7 +158,7 @@ impl Args {
     }
 
     /// The error for an option this front end does not know.
-    pub fn unknown_option(&self, option: &str) -> CliError {
+    pub fn unknown_option(&self, option: &str) -> Error {
         self.error(format!("unknown or unsupported option '{option}'"))
     }
 }

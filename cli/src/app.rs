@@ -1,0 +1,275 @@
+//! The `seisfe` command line as a library function, [`main_with`], so that a downstream
+//! crate runs the same CLI with its own [`Registry`] (its elements and materials usable by
+//! name from scripts).
+
+use crate::commands::table::COMMANDS;
+use crate::{check, motion_info, native, run_script, Ending, RunMode};
+use clap::{Parser, Subcommand};
+use seisfe_registry::{compatibility_markdown, Registry};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(
+    name = "seisfe",
+    version,
+    about = "Nonlinear seismic analysis: run OpenSees Tcl models on seisfe"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Runs an OpenSees Tcl script or a native model file (`.toml`).
+    Run {
+        /// The script or model file.
+        script: PathBuf,
+        /// Folder for recorder files given with relative paths (default: the current one).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// No progress lines on stderr.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Builds the model of a script or model file without analysing it and reports problems.
+    Check {
+        /// The script or model file.
+        script: PathBuf,
+    },
+    /// Runs a Tcl script and writes the commands it carried out as a native model file.
+    Convert {
+        /// The Tcl script.
+        script: PathBuf,
+        /// The model file to write (`.toml`).
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Prints the compatibility table (Markdown) of the commands and of every element,
+    /// uniaxial material and section registered.
+    Compatibility,
+    /// Ground-motion records.
+    Motions {
+        #[command(subcommand)]
+        command: MotionsCommand,
+    },
+    /// The dissertation's validation registry.
+    Validate {
+        #[command(subcommand)]
+        command: ValidateCommand,
+    },
+}
+
+#[derive(Subcommand)]
+enum MotionsCommand {
+    /// npts, dt, PGA, PGV, PGD and Arias intensity of a record.
+    Info {
+        /// The record (PEER AT2 or another format seisfe reads).
+        file: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum ValidateCommand {
+    /// Lists the entries.
+    List,
+    /// Runs entries (or `all`), writing ID.json and ID.svg to DIR.
+    Run {
+        /// Entry ids or `all`.
+        ids: Vec<String>,
+        /// Output folder.
+        #[arg(long, default_value = "validation-out")]
+        out: PathBuf,
+        /// Shorter runs.
+        #[arg(long)]
+        quick: bool,
+    },
+}
+
+fn absolute(p: &Path) -> PathBuf {
+    std::env::current_dir()
+        .map(|c| c.join(p))
+        .unwrap_or_else(|_| p.to_path_buf())
+}
+
+fn run(
+    registry: &Arc<Registry>,
+    script: &Path,
+    out: Option<PathBuf>,
+    check_only: bool,
+    quiet: bool,
+) -> ExitCode {
+    let out_dir = absolute(&out.unwrap_or_else(|| PathBuf::from(".")));
+    if let Err(e) = std::fs::create_dir_all(&out_dir) {
+        eprintln!(
+            "error: cannot create output folder '{}': {e}",
+            out_dir.display()
+        );
+        return ExitCode::from(2);
+    }
+    let mode = RunMode {
+        out_dir,
+        check_only,
+        progress: !quiet && !check_only,
+        record: false,
+        registry: registry.clone(),
+    };
+    let start = Instant::now();
+    let outcome = if native::is_native(script) {
+        native::run_native(script, mode)
+    } else {
+        run_script(script, mode)
+    };
+    let outcome = match outcome {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut session = outcome.session;
+    let closed = session.close_recorders();
+    let code = match (&outcome.ending, closed) {
+        (Ending::Error { message, line }, _) => {
+            match line {
+                Some(l) => eprintln!("error: {}:{l}: {message}", script.display()),
+                None => eprintln!("error: {}: {message}", script.display()),
+            }
+            2
+        }
+        (_, Err(e)) => {
+            eprintln!("error: {e}");
+            2
+        }
+        (Ending::Exit(n), _) => (*n).clamp(0, 255) as u8,
+        (Ending::Completed, _) if session.stats.last_failed => 1,
+        (Ending::Completed, _) => 0,
+    };
+    let st = &session.stats;
+    if check_only {
+        for f in check::findings(&session) {
+            println!("warning: {f}");
+        }
+    }
+    if let Some(d) = session.domain.as_ref() {
+        eprintln!(
+            "summary: {} nodes, {} elements, {} DOFs; {} analyze calls, {} steps, {} iterations, {} failed calls; t = {}; {:.2} s",
+            d.nodes().len(),
+            d.element_tags().len(),
+            d.total_dofs(),
+            st.analyze_calls,
+            st.steps,
+            st.iterations,
+            st.failed_calls,
+            d.time(),
+            start.elapsed().as_secs_f64()
+        );
+    }
+    ExitCode::from(code)
+}
+
+fn validate(command: ValidateCommand) -> ExitCode {
+    use seisfe_validation::{registry, run_entry, RunOptions};
+    let entries = registry();
+    match command {
+        ValidateCommand::List => {
+            for e in &entries {
+                println!("{:<10} {:<10} {}", e.id, e.status.as_str(), e.title);
+            }
+            ExitCode::SUCCESS
+        }
+        ValidateCommand::Run { ids, out, quick } => {
+            if ids.is_empty() {
+                eprintln!("error: give entry ids or 'all' (see 'seisfe validate list')");
+                return ExitCode::from(2);
+            }
+            let mut selected = Vec::new();
+            for id in &ids {
+                if id == "all" {
+                    selected = entries.iter().collect();
+                    break;
+                }
+                match entries.iter().find(|e| e.id == id) {
+                    Some(e) => selected.push(e),
+                    None => {
+                        eprintln!("error: unknown entry '{id}' (see 'seisfe validate list')");
+                        return ExitCode::from(2);
+                    }
+                }
+            }
+            let opts = RunOptions { quick };
+            let mut failed = false;
+            for e in selected {
+                match run_entry(e, &opts, &out) {
+                    Ok(r) => {
+                        let bad = r.checks.iter().filter(|c| !c.pass).count();
+                        println!(
+                            "{:<10} {} checks, {} failed, {:.1} s",
+                            r.id,
+                            r.checks.len(),
+                            bad,
+                            r.seconds
+                        );
+                        failed |= bad > 0;
+                    }
+                    Err(err) => {
+                        eprintln!("{:<10} could not run: {err}", e.id);
+                        failed = true;
+                    }
+                }
+            }
+            ExitCode::from(u8::from(failed))
+        }
+    }
+}
+
+/// Runs the `seisfe` command line (arguments from the process) with `registry`: what
+/// `seisfe`'s own `main` does with [`Registry::builtin`], and what a downstream binary does
+/// with a registry holding its own components as well.
+pub fn main_with(registry: Registry) -> ExitCode {
+    let registry = Arc::new(registry);
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    match cli.command {
+        Command::Run { script, out, quiet } => run(&registry, &script, out, false, quiet),
+        Command::Check { script } => run(&registry, &script, None, true, true),
+        Command::Compatibility => {
+            print!("{}", compatibility_markdown(&COMMANDS, &registry));
+            ExitCode::SUCCESS
+        }
+        Command::Convert { script, output } => {
+            let written = native::convert(&script, registry).and_then(|text| {
+                std::fs::write(&output, text)
+                    .map_err(|e| format!("cannot write '{}': {e}", output.display()))
+            });
+            match written {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
+        Command::Motions {
+            command: MotionsCommand::Info { file },
+        } => match motion_info::motion_info(&file) {
+            Ok(info) => {
+                println!("{info}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {}: {e}", file.display());
+                ExitCode::from(2)
+            }
+        },
+        Command::Validate { command } => validate(command),
+    }
+}

@@ -1,0 +1,409 @@
+//! The built-in elements under their OpenSees names and argument orders: truss,
+//! corotTruss, elasticBeamColumn, forceBeamColumn / nonlinearBeamColumn, dispBeamColumn,
+//! zeroLength, zeroLengthSection, twoNodeLink.
+
+use crate::args::Args;
+use crate::context::{BuildContext, ElementNodes, Integration, Transf};
+use crate::error::Error;
+use crate::table::{ElementFactory, Entry};
+use seisfe_elements::{
+    BeamIntegration, DispBeamColumn, ElasticBeamColumn, ElasticSection2d, ElasticSection3d,
+    ForceBeamColumn, LineMass, LinkOptions, Orientation, Truss, TrussGeometry, TwoNodeLink,
+    ZeroLength, ZeroLengthSection,
+};
+use seisfe_kernel::{Element, ElementError, UniaxialMaterial};
+
+/// The built-in elements.
+pub fn entries() -> Vec<Entry<ElementFactory>> {
+    vec![
+        Entry {
+            name: "truss",
+            usage: "`iNode jNode A matTag <-rho rho> <-cMass cFlag> <-doRayleigh rFlag>`",
+            not_yet: "the section form (`secTag` instead of `A matTag`)",
+            build: |cx, a, tag| truss(cx, a, tag, TrussGeometry::Linear),
+        },
+        Entry {
+            name: "corotTruss",
+            usage: "as `truss` (corotational: large displacements)",
+            not_yet: "the section form",
+            build: |cx, a, tag| truss(cx, a, tag, TrussGeometry::Corotational),
+        },
+        Entry {
+            name: "elasticBeamColumn",
+            usage: "2D `iNode jNode A E Iz transfTag`, 3D `iNode jNode A E G J Iy Iz transfTag`, `<-mass m> <-cMass>`",
+            not_yet: "the section form",
+            build: elastic_beam,
+        },
+        Entry {
+            name: "forceBeamColumn",
+            usage: "`iNode jNode transfTag integrationTag` or the old `iNode jNode nIP secTag transfTag <-integration Lobatto/Legendre>`",
+            not_yet: "`-iter` is read but the element's own iteration settings are used",
+            build: |cx, a, tag| beam_column(cx, a, tag, Beam::Force),
+        },
+        Entry {
+            name: "nonlinearBeamColumn",
+            usage: "as `forceBeamColumn`",
+            not_yet: "as `forceBeamColumn`",
+            build: |cx, a, tag| beam_column(cx, a, tag, Beam::Force),
+        },
+        Entry {
+            name: "dispBeamColumn",
+            usage: "as `forceBeamColumn` (old syntax default: Legendre)",
+            not_yet: "as `forceBeamColumn`",
+            build: |cx, a, tag| beam_column(cx, a, tag, Beam::Disp),
+        },
+        Entry {
+            name: "zeroLength",
+            usage: "`iNode jNode -mat matTags... -dir dirs... <-orient x1 x2 x3 yp1 yp2 yp3> <-doRayleigh rFlag>`",
+            not_yet: "",
+            build: zero_length,
+        },
+        Entry {
+            name: "zeroLengthSection",
+            usage: "`iNode jNode secTag <-orient x1 x2 x3 yp1 yp2 yp3> <-doRayleigh rFlag>`",
+            not_yet: "",
+            build: zero_length_section,
+        },
+        Entry {
+            name: "twoNodeLink",
+            usage: "`iNode jNode -mat matTags... -dir dirs... <-orient ...> <-shearDist sDI>`",
+            not_yet: "`-pDelta`, `-mass`",
+            build: two_node_link,
+        },
+    ]
+}
+
+/// `rule(n)` of a beam integration by its OpenSees name.
+pub fn integration_rule(name: &str, n: usize, a: &Args) -> Result<BeamIntegration, Error> {
+    let r = match name {
+        "Lobatto" => BeamIntegration::lobatto(n),
+        "Legendre" => BeamIntegration::legendre(n),
+        other => return Err(a.error(format!("unknown or unsupported integration '{other}'"))),
+    };
+    r.map_err(|e| a.error(e.to_string()))
+}
+
+fn transf(cx: &dyn BuildContext, tag: u32, a: &Args) -> Result<Transf, Error> {
+    cx.transf(tag)
+        .ok_or_else(|| a.error(format!("geomTransf {tag} is not defined")))
+}
+
+fn nodes(
+    cx: &mut dyn BuildContext,
+    tag: u32,
+    tags: &[u32],
+    a: &Args,
+) -> Result<ElementNodes, Error> {
+    cx.element_nodes(tag, tags, a.command())
+}
+
+/// The boxed element, or the element's error naming the command and the tag.
+fn built<E: Element + 'static>(
+    e: Result<E, ElementError>,
+    tag: u32,
+    a: &Args,
+) -> Result<Box<dyn Element>, Error> {
+    match e {
+        Ok(e) => Ok(Box::new(e)),
+        Err(source) => Err(Error::element(a.command(), tag, source)),
+    }
+}
+
+fn orientation(a: &mut Args, ndm: usize) -> Result<Orientation, Error> {
+    let v = a.numbers("orientation vector")?;
+    match v.as_slice() {
+        [x1, x2, x3, y1, y2, y3] => Ok(Orientation {
+            x: [*x1, *x2, *x3],
+            yp: [*y1, *y2, *y3],
+        }),
+        [y1, y2, y3] if ndm == 3 => Ok(Orientation {
+            yp: [*y1, *y2, *y3],
+            ..Orientation::default()
+        }),
+        _ => Err(a.error(format!(
+            "-orient takes 6 numbers (x and yp), got {}",
+            v.len()
+        ))),
+    }
+}
+
+fn truss(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    tag: u32,
+    geometry: TrussGeometry,
+) -> Result<Box<dyn Element>, Error> {
+    let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
+    let area = a.f64("A")?;
+    let mtag = a.tag("matTag")?;
+    let (mut rho, mut consistent) = (0.0, false);
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-rho" => rho = a.f64("rho")?,
+            "-cMass" => consistent = a.usize("cFlag")? != 0,
+            "-doRayleigh" => {
+                a.usize("rFlag")?;
+            }
+            other => return Err(a.unknown_option(other)),
+        }
+    }
+    let n = nodes(cx, tag, &[i, j], a)?;
+    let m = cx.material(mtag, a.command())?;
+    let mass = mass_of(rho, consistent);
+    built(
+        Truss::new(&n.idx, &n.coord_refs(), n.ndm, area, m, geometry, mass),
+        tag,
+        a,
+    )
+}
+
+fn line_mass(a: &mut Args) -> Result<LineMass, Error> {
+    let (mut rho, mut consistent) = (0.0, false);
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-mass" => rho = a.f64("massDens")?,
+            "-cMass" => consistent = true,
+            other => return Err(a.unknown_option(other)),
+        }
+    }
+    Ok(mass_of(rho, consistent))
+}
+
+/// OpenSees's `-rho` / `-mass` with `-cMass`: lumped unless consistent is asked for.
+fn mass_of(rho: f64, consistent: bool) -> LineMass {
+    if rho == 0.0 {
+        LineMass::None
+    } else if consistent {
+        LineMass::Consistent(rho)
+    } else {
+        LineMass::Lumped(rho)
+    }
+}
+
+fn elastic_beam(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    tag: u32,
+) -> Result<Box<dyn Element>, Error> {
+    let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
+    let n = nodes(cx, tag, &[i, j], a)?;
+    if n.ndm == 3 {
+        let v = a.f64s("A E G J Iy Iz", 6)?;
+        let t = transf(cx, a.tag("transfTag")?, a)?;
+        let mass = line_mass(a)?;
+        let sec = ElasticSection3d {
+            a: v[0],
+            e: v[1],
+            g: v[2],
+            j: v[3],
+            iy: v[4],
+            iz: v[5],
+        };
+        built(
+            ElasticBeamColumn::new_3d(&n.idx, &n.coord_refs(), n.ndm, sec, t.kind, t.vecxz, mass),
+            tag,
+            a,
+        )
+    } else {
+        let v = a.f64s("A E Iz", 3)?;
+        let t = transf(cx, a.tag("transfTag")?, a)?;
+        let mass = line_mass(a)?;
+        let sec = ElasticSection2d {
+            a: v[0],
+            e: v[1],
+            iz: v[2],
+        };
+        built(
+            ElasticBeamColumn::new_2d(&n.idx, &n.coord_refs(), n.ndm, sec, t.kind, mass),
+            tag,
+            a,
+        )
+    }
+}
+
+/// Force-based (flexibility) or displacement-based beam-column.
+#[derive(Clone, Copy, PartialEq)]
+enum Beam {
+    Force,
+    Disp,
+}
+
+fn beam_column(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    tag: u32,
+    kind: Beam,
+) -> Result<Box<dyn Element>, Error> {
+    let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
+    // new syntax: transfTag integrationTag; old: numIntgrPts secTag transfTag <-integration>
+    let first = a.tag("transfTag or numIntgrPts")?;
+    let second = a.tag("integrationTag or secTag")?;
+    let (t, integration) = if a.next_is_number() {
+        let t = transf(cx, a.tag("transfTag")?, a)?;
+        let mut name = match kind {
+            Beam::Disp => "Legendre".to_string(),
+            Beam::Force => "Lobatto".to_string(),
+        };
+        while let Some(opt) = a.opt_word() {
+            match opt.as_str() {
+                "-integration" => name = a.word("integration")?,
+                "-iter" => {
+                    a.f64s("maxIters tol", 2)?;
+                }
+                other => return Err(a.unknown_option(other)),
+            }
+        }
+        let rule = integration_rule(&name, first as usize, a)?;
+        (
+            t,
+            Integration {
+                rule,
+                section: second,
+            },
+        )
+    } else {
+        let t = transf(cx, first, a)?;
+        let integration = cx
+            .integration(second)
+            .ok_or_else(|| a.error(format!("beamIntegration {second} is not defined")))?;
+        while let Some(opt) = a.opt_word() {
+            match opt.as_str() {
+                "-iter" => {
+                    a.f64s("maxIters tol", 2)?;
+                }
+                other => return Err(a.unknown_option(other)),
+            }
+        }
+        (t, integration)
+    };
+    let n = nodes(cx, tag, &[i, j], a)?;
+    let section = cx.section(integration.section, a.command())?;
+    let sections = vec![section; integration.rule.len()];
+    let (c, ndm, rule) = (n.coord_refs(), n.ndm, &integration.rule);
+    match (kind, ndm) {
+        (Beam::Disp, 3) => built(
+            DispBeamColumn::new_3d(&n.idx, &c, ndm, sections, rule, t.kind, t.vecxz),
+            tag,
+            a,
+        ),
+        (Beam::Disp, _) => built(
+            DispBeamColumn::new_2d(&n.idx, &c, ndm, sections, rule, t.kind),
+            tag,
+            a,
+        ),
+        (Beam::Force, 3) => built(
+            ForceBeamColumn::new_3d(&n.idx, &c, ndm, sections, rule, t.kind, t.vecxz),
+            tag,
+            a,
+        ),
+        (Beam::Force, _) => built(
+            ForceBeamColumn::new_2d(&n.idx, &c, ndm, sections, rule, t.kind),
+            tag,
+            a,
+        ),
+    }
+}
+
+/// Materials, their 1-based directions and the orientation of a spring element.
+type Springs = (Vec<Box<dyn UniaxialMaterial>>, Vec<usize>, Orientation);
+
+/// `-mat m1 m2 ... -dir d1 d2 ...` plus `-orient` / `-doRayleigh` (and `-shearDist` when
+/// `link` is given).
+fn mats_and_dirs(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    ndm: usize,
+    link: &mut Option<&mut LinkOptions>,
+) -> Result<Springs, Error> {
+    let (mut mats, mut dirs, mut orient) = (Vec::new(), Vec::new(), Orientation::default());
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-mat" => {
+                for t in a.tags("matTag")? {
+                    mats.push(cx.material(t, a.command())?);
+                }
+            }
+            "-dir" => dirs = a.tags("dir")?.into_iter().map(|d| d as usize).collect(),
+            "-orient" => orient = orientation(a, ndm)?,
+            "-doRayleigh" => {
+                a.usize("rFlag")?;
+            }
+            "-shearDist" if link.is_some() => {
+                let v = a.numbers("shearDist")?;
+                if let (Some(l), Some(&d)) = (link.as_mut(), v.first()) {
+                    l.shear_dist = d;
+                }
+            }
+            other => return Err(a.unknown_option(other)),
+        }
+    }
+    if mats.len() != dirs.len() {
+        return Err(a.error(format!(
+            "{} materials but {} directions",
+            mats.len(),
+            dirs.len()
+        )));
+    }
+    Ok((mats, dirs, orient))
+}
+
+fn zero_length(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    tag: u32,
+) -> Result<Box<dyn Element>, Error> {
+    let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
+    let n = nodes(cx, tag, &[i, j], a)?;
+    let (mats, dirs, orient) = mats_and_dirs(cx, a, n.ndm, &mut None)?;
+    built(
+        ZeroLength::new(&n.idx, &n.coord_refs(), n.ndm, n.ndf, mats, &dirs, orient),
+        tag,
+        a,
+    )
+}
+
+fn zero_length_section(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    tag: u32,
+) -> Result<Box<dyn Element>, Error> {
+    let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
+    let sec_tag = a.tag("secTag")?;
+    let n = nodes(cx, tag, &[i, j], a)?;
+    let mut orient = Orientation::default();
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-orient" => orient = orientation(a, n.ndm)?,
+            "-doRayleigh" => {
+                a.usize("rFlag")?;
+            }
+            other => return Err(a.unknown_option(other)),
+        }
+    }
+    let sec = cx.section(sec_tag, a.command())?;
+    built(
+        ZeroLengthSection::new(&n.idx, &n.coord_refs(), n.ndm, n.ndf, sec, orient),
+        tag,
+        a,
+    )
+}
+
+fn two_node_link(
+    cx: &mut dyn BuildContext,
+    a: &mut Args,
+    tag: u32,
+) -> Result<Box<dyn Element>, Error> {
+    let (i, j) = (a.tag("iNode")?, a.tag("jNode")?);
+    let n = nodes(cx, tag, &[i, j], a)?;
+    let mut options = LinkOptions::default();
+    let (mats, dirs, orient) = mats_and_dirs(cx, a, n.ndm, &mut Some(&mut options))?;
+    if orient != Orientation::default() {
+        options.x = Some(orient.x);
+        options.yp = Some(orient.yp);
+    }
+    built(
+        TwoNodeLink::new(&n.idx, &n.coord_refs(), n.ndm, n.ndf, mats, &dirs, options),
+        tag,
+        a,
+    )
+}

@@ -1,0 +1,25 @@
+//! The built-in components: every element, uniaxial material and section seisfe provides
+//! under its OpenSees name.
+
+pub mod elements;
+pub mod materials;
+pub mod sections;
+
+use crate::table::Registry;
+
+impl Registry {
+    /// Every built-in element, uniaxial material and section.
+    pub fn builtin() -> Self {
+        let mut r = Registry::empty();
+        for e in elements::entries() {
+            r.add_element(e);
+        }
+        for m in materials::entries() {
+            r.add_material(m);
+        }
+        for s in sections::entries() {
+            r.add_section(s);
+        }
+        r
+    }
+}
