@@ -42,14 +42,15 @@ fn cubic_ground_spring_follows_cardano_at_every_load_step() {
             "lambda {lambda}"
         );
         let exact = cardano(k, h, lambda * p);
-        // the cubic term is not small: at P = 10, h u^3 / (k u) = 0.47
         assert!(
             (u - exact).abs() <= 1e-12 * exact.abs(),
             "step {i}: {u} vs {exact}"
         );
     }
+    // the cubic term is not small: at P = 10 its force is 0.345 of the linear one
+    // (h u^3 / (k u) = h u^2 / k)
     let u_end = cardano(k, h, p);
-    assert!(h * u_end.powi(2) / k > 0.4);
+    assert!(h * u_end.powi(2) / k > 0.3);
 }
 
 #[test]
