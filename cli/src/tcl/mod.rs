@@ -1,7 +1,7 @@
 //! A minimal safe binding to the system Tcl 8.6 library: one interpreter per [`Interp`],
 //! scripts evaluated with [`Interp::eval`], global variables set and read as strings, and
 //! Rust closures registered as Tcl object commands. Everything the front end needs and no
-//! more; the declarations are in [`ffi`].
+//! more; the declarations are in `ffi.rs`.
 
 mod ffi;
 
