@@ -26,6 +26,7 @@ pub use section::{
 };
 pub use uniaxial::{bracketed_newton, BoucWen};
 pub use uniaxial::{
-    Concrete01, Concrete02, Elastic, ElasticBilin, ElasticMultiLinear, ElasticPP, ElasticPPGap,
-    Parallel, Steel01, Steel02, Viscous, ENT,
+    Concrete01, Concrete02, Concrete04, Elastic, ElasticBilin, ElasticMultiLinear, ElasticPP,
+    ElasticPPGap, Fatigue, Hysteretic, InitStrainMaterial, MinMax, MultiLinear, Parallel, Series,
+    Steel01, Steel02, SteelMPF, Viscous, ENT,
 };

@@ -91,7 +91,7 @@ fn cases() -> Vec<Case> {
         case(
             "Parallel",
             Parallel::new(vec![
-                Box::new(steel01),
+                Box::new(steel01.clone()),
                 Box::new(Viscous::new(20.0, 0.35).unwrap()),
             ])
             .unwrap(),
@@ -138,7 +138,100 @@ fn cases() -> Vec<Case> {
             0.002,
             5000.0,
         ),
+        case("Hysteretic", hysteretic(), 0.002, 25000.0),
+        case(
+            "Hysteretic-bilinear",
+            Hysteretic::bilinear(
+                [(50.0, 0.002), (30.0, 0.03)],
+                [(-45.0, -0.002), (-20.0, -0.04)],
+                0.3,
+                0.1,
+                0.05,
+                0.05,
+                0.0,
+            )
+            .unwrap(),
+            0.002,
+            25000.0,
+        ),
+        case(
+            "MinMax",
+            MinMax::new(Box::new(steel01.clone()), -0.004, 0.005).unwrap(),
+            0.0017,
+            29000.0,
+        ),
+        case(
+            "Series",
+            Series::new(vec![
+                Box::new(steel01.clone()),
+                Box::new(Elastic::new(58000.0).unwrap()),
+            ])
+            .unwrap(),
+            0.0026,
+            19333.0,
+        ),
+        case(
+            "InitStrainMaterial",
+            InitStrainMaterial::new(Box::new(steel01.clone()), 0.001).unwrap(),
+            0.0017,
+            29000.0,
+        ),
+        case(
+            "MultiLinear",
+            MultiLinear::new(&[(0.002, 50.0), (0.005, 56.0), (0.01, 40.0), (0.03, 35.0)]).unwrap(),
+            0.002,
+            25000.0,
+        ),
+        case(
+            "Fatigue",
+            Fatigue::with_parameters(Box::new(steel01.clone()), 1.0, 0.01, -0.5, -0.006, 0.006)
+                .unwrap(),
+            0.0017,
+            29000.0,
+        ),
+        case(
+            "Concrete04",
+            Concrete04::with_tension(-4.0, -0.002, -0.006, 3500.0, 0.4, 0.0008, 0.2).unwrap(),
+            0.0015,
+            3500.0,
+        ),
+        case(
+            "Concrete04-no-tension",
+            Concrete04::new(-4.0, -0.002, -0.006, 3500.0).unwrap(),
+            0.0015,
+            3500.0,
+        ),
+        case(
+            "SteelMPF",
+            SteelMPF::with_isotropic(
+                60.0,
+                55.0,
+                29000.0,
+                0.01,
+                0.02,
+                18.0,
+                0.9,
+                0.1,
+                [0.02, 1.0, 0.03, 1.5],
+            )
+            .unwrap(),
+            0.0021,
+            29000.0,
+        ),
     ]
+}
+
+fn hysteretic() -> Hysteretic {
+    Hysteretic::new(
+        [(50.0, 0.002), (60.0, 0.01), (20.0, 0.03)],
+        [(-40.0, -0.0015), (-55.0, -0.012), (-15.0, -0.035)],
+        0.8,
+        0.2,
+        0.01,
+        0.02,
+        0.3,
+    )
+    .unwrap()
 }
 
 /// Drives the material through committed strains `history * scale` (rate `rate`).
@@ -149,16 +242,18 @@ fn drive(m: &mut dyn UniaxialMaterial, history: &[f64], scale: f64, rate: f64) {
     }
 }
 
-/// Checks `k` against the derivative of `f` at `x`: central difference, or, when the one-sided
-/// slopes differ (a kink within `h`), one of them.
+/// Checks the tangent against the derivative of the stress at `x`: central difference, or,
+/// when the one-sided slopes differ (a kink within `h`), one of them. `f` returns (stress,
+/// tangent); it is evaluated at `x - h`, `x + h` and last at `x`, whose tangent is checked (a
+/// material whose trial state follows the trial path, as `Series`, is then at `x`).
 fn derivative_ok(
-    f: &mut dyn FnMut(f64) -> f64,
+    f: &mut dyn FnMut(f64) -> (f64, f64),
     x: f64,
     h: f64,
-    k: f64,
     tol: f64,
 ) -> Result<(), String> {
-    let (fm, f0, fp) = (f(x - h), f(x), f(x + h));
+    let (fm, fp) = (f(x - h).0, f(x + h).0);
+    let (f0, k) = f(x);
     let central = (fp - fm) / (2.0 * h);
     let (left, right) = ((f0 - fm) / h, (fp - f0) / h);
     let close = |a: f64| (a - k).abs() <= tol;
@@ -183,17 +278,20 @@ proptest! {
             drive(m, &history, c.strain, rate);
             let eps = x * c.strain;
             let tol = 1e-6 * c.stiffness;
-            m.set_trial(eps, rate).unwrap();
-            let k = m.tangent();
-            let mut f = |e: f64| { m.set_trial(e, rate).unwrap(); m.stress() };
-            derivative_ok(&mut f, eps, 1e-8 * c.strain, k, tol).map_err(|e| TestCaseError::fail(format!("{}: {e}", c.name)))?;
+            let h = 1e-8 * c.strain;
+            // Warm-up trials around `eps` (a no-op for path-independent trials).
+            for e in [eps, eps + 0.5 * h, eps - 0.5 * h] {
+                m.set_trial(e, rate).unwrap();
+            }
+            let mut f = |e: f64| { m.set_trial(e, rate).unwrap(); (m.stress(), m.tangent()) };
+            derivative_ok(&mut f, eps, h, tol).map_err(|e| TestCaseError::fail(format!("{}: {e}", c.name)))?;
             // Rate tangent against the derivative in the strain rate (away from zero rate).
             let m = c.material.as_mut();
             m.set_trial(eps, rate).unwrap();
             let c_rate = m.rate_tangent();
-            let mut g = |v: f64| { m.set_trial(eps, v).unwrap(); m.stress() };
+            let mut g = |v: f64| { m.set_trial(eps, v).unwrap(); (m.stress(), c_rate) };
             let tol_rate = 1e-6 * c_rate.abs().max(1e-3 * c.stiffness);
-            derivative_ok(&mut g, rate, 1e-7 * rate.abs(), c_rate, tol_rate).map_err(|e| TestCaseError::fail(format!("{} (rate): {e}", c.name)))?;
+            derivative_ok(&mut g, rate, 1e-7 * rate.abs(), tol_rate).map_err(|e| TestCaseError::fail(format!("{} (rate): {e}", c.name)))?;
         }
     }
 

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Material-level references from real OpenSees for `materials/tests/opensees_materials.rs`.
+
+Each case defines one or more uniaxialMaterials (the last is tested), drives it through a
+piecewise-linear cyclic strain path with testUniaxialMaterial + setStrain (every increment
+committed) and writes <case>.csv here: comment lines, then `strain,stress,tangent` rows.
+
+Run with OpenSeesPy 3.7.x (its Linux wheel needs its bundled lib/ on LD_LIBRARY_PATH):
+  export LD_LIBRARY_PATH=$(python -c 'import importlib.util,os;print(os.path.dirname(importlib.util.find_spec("openseespylinux").origin))')/lib
+  python materials/tests/opensees/gen.py [case ...]
+"""
+import importlib.metadata
+import os
+import sys
+
+import numpy as np
+import openseespylinux.opensees as ops
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+VERSION = importlib.metadata.version('openseespylinux')
+
+
+def path(peaks, n):
+    """Strain path 0 -> peaks[0] -> peaks[1] ..., about n increments in all, each leg evenly."""
+    total = sum(abs(b - a) for a, b in zip([0.0] + peaks[:-1], peaks))
+    step = total / n
+    pts = [0.0]
+    for p in peaks:
+        a = pts[-1]
+        k = max(1, int(np.ceil(abs(p - a) / step)))
+        pts += list(np.linspace(a, p, k + 1)[1:])
+    return pts
+
+
+HYST_PEAKS = [0.001, -0.001, 0.004, -0.003, 0.012, -0.01, 0.006, 0.025, -0.03, -0.02, 0.04, -0.05, 0.0]
+
+STEEL_PEAKS = [0.003, -0.003, 0.01, -0.006, 0.004, -0.002, 0.02, -0.012, 0.04, -0.02, 0.05, 0.0]
+CONC_PEAKS = [0.0001, -0.001, 0.0002, -0.002, -0.001, -0.003, 0.0005, -0.004, -0.002, -0.007,
+              0.001, -0.005, 0.0003]
+
+# name: (list of uniaxialMaterial argument lists, the last one tested; strain peaks; increments)
+CASES = {
+    'hysteretic3': (
+        [['Hysteretic', 1, 50.0, 0.002, 60.0, 0.01, 20.0, 0.03, -40.0, -0.0015, -55.0, -0.012,
+          -15.0, -0.035, 0.8, 0.2, 0.01, 0.02, 0.3]],
+        HYST_PEAKS, 600),
+    'hysteretic3_zero': (
+        [['Hysteretic', 1, 50.0, 0.002, 60.0, 0.01, -5.0, 0.03, -40.0, -0.0015, -50.0, -0.008,
+          -4.0, -0.02, 0.5, 0.4, 0.0, 0.0]],
+        HYST_PEAKS, 600),
+    'hysteretic2': (
+        [['Hysteretic', 1, 50.0, 0.002, 65.0, 0.03, -45.0, -0.002, -50.0, -0.04, 1.0, 1.0,
+          0.0, 0.0, 0.5]],
+        HYST_PEAKS, 500),
+    'hysteretic2_pinch_soft': (
+        [['Hysteretic', 1, 50.0, 0.002, 30.0, 0.03, -45.0, -0.002, -20.0, -0.04, 0.3, 0.1,
+          0.05, 0.05]],
+        HYST_PEAKS, 500),
+    'minmax': (
+        [['Steel01', 1, 50.0, 29000.0, 0.02], ['MinMax', 2, 1, '-min', -0.02, '-max', 0.03]],
+        STEEL_PEAKS[:-3] + [0.035, -0.01], 500),
+    'minmax_min': (
+        [['Steel02', 1, 60.0, 29000.0, 0.01, 18.0, 0.925, 0.15], ['MinMax', 2, 1, '-min', -0.011]],
+        STEEL_PEAKS, 500),
+    'series_steel01': (
+        [['Steel01', 1, 50.0, 29000.0, 0.02], ['Elastic', 2, 58000.0], ['Series', 3, 1, 2]],
+        STEEL_PEAKS, 500),
+    'series_steel02': (
+        [['Steel02', 1, 60.0, 29000.0, 0.01, 18.0, 0.925, 0.15], ['Hysteretic', 2, 50.0, 0.002,
+          65.0, 0.03, -45.0, -0.002, -50.0, -0.04, 0.8, 0.3, 0.0, 0.0], ['Series', 3, 1, 2]],
+        STEEL_PEAKS, 700),
+    'initstrain': (
+        [['Steel01', 1, 50.0, 29000.0, 0.02], ['InitStrainMaterial', 2, 1, 0.001]],
+        STEEL_PEAKS, 400),
+    'initstrain_steel02': (
+        [['Steel02', 1, 60.0, 29000.0, 0.01, 18.0, 0.925, 0.15], ['InitStrainMaterial', 2, 1, -0.003]],
+        STEEL_PEAKS, 400),
+    'multilinear': (
+        [['MultiLinear', 1, 0.002, 50.0, 0.01, 60.0, 0.03, 62.0]],
+        STEEL_PEAKS, 500),
+    'multilinear_soft': (
+        [['MultiLinear', 1, 0.002, 50.0, 0.005, 56.0, 0.01, 40.0, 0.03, 35.0]],
+        STEEL_PEAKS, 500),
+    'fatigue': (
+        [['Steel01', 1, 50.0, 29000.0, 0.02], ['Fatigue', 2, 1, '-E0', 0.03, '-m', -0.5]],
+        STEEL_PEAKS + [0.03, -0.03, 0.03, -0.03, 0.0], 600),
+    'fatigue_defaults': (
+        [['Steel02', 1, 60.0, 29000.0, 0.01, 18.0, 0.925, 0.15], ['Fatigue', 2, 1, '-max', 0.045]],
+        STEEL_PEAKS, 500),
+    'concrete04': (
+        [['Concrete04', 1, -4.0, -0.002, -0.006, 3500.0]],
+        CONC_PEAKS, 500),
+    'concrete04_tension': (
+        [['Concrete04', 1, -4.0, -0.002, -0.006, 3500.0, 0.4, 0.0008, 0.2]],
+        CONC_PEAKS, 500),
+    'concrete04_beta': (
+        [['Concrete04', 1, -6.0, -0.0025, -0.012, 4000.0, 0.5, 0.001]],
+        CONC_PEAKS, 500),
+    'steelmpf': (
+        [['SteelMPF', 1, 60.0, 65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.15]],
+        STEEL_PEAKS, 600),
+    'steelmpf_iso': (
+        [['SteelMPF', 1, 60.0, 55.0, 29000.0, 0.01, 0.02, 18.0, 0.9, 0.1, 0.02, 1.0, 0.03, 1.5]],
+        STEEL_PEAKS, 600),
+}
+
+
+def run(name, mats, peaks, n):
+    ops.wipe()
+    ops.model('basic', '-ndm', 1, '-ndf', 1)
+    for m in mats:
+        ops.uniaxialMaterial(*m)
+    ops.testUniaxialMaterial(mats[-1][1])
+    rows = []
+    for e in path(peaks, n):
+        ops.setStrain(float(e))
+        rows.append((e, ops.getStress(), ops.getTangent()))
+    with open(os.path.join(HERE, name + '.csv'), 'w') as f:
+        f.write('# produced by OpenSeesPy %s with materials/tests/opensees/gen.py\n' % VERSION)
+        for m in mats:
+            f.write('# uniaxialMaterial ' + ' '.join(str(x) for x in m) + '\n')
+        f.write('strain,stress,tangent\n')
+        for r in rows:
+            f.write('%.17g,%.17g,%.17g\n' % r)
+    print(name, len(rows), 'stress range', min(r[1] for r in rows), max(r[1] for r in rows))
+
+
+for name in sys.argv[1:] or CASES:
+    run(name, *CASES[name])

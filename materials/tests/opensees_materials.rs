@@ -1,0 +1,195 @@
+//! Materials driven through the strain paths of `tests/opensees/gen.py` and compared increment
+//! by increment with real OpenSees's stress and tangent (`tests/opensees/<case>.csv`, written by
+//! that script with OpenSeesPy; every increment committed, as OpenSees's `setStrain`).
+//! Errors are relative to the reference's peak |stress| and peak |tangent|.
+
+use seisfe_kernel::UniaxialMaterial;
+use seisfe_materials::*;
+
+/// Rows (strain, stress, tangent) of `tests/opensees/<case>.csv`.
+fn load(case: &str) -> Vec<[f64; 3]> {
+    let path = format!("{}/tests/opensees/{case}.csv", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    text.lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.trim().parse().unwrap()).collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect()
+}
+
+/// Drives `m` through the case's strains; asserts stress and tangent within 1e-9 relative.
+fn check(case: &str, mut m: impl UniaxialMaterial) {
+    let rows = load(case);
+    let peak_s = rows.iter().map(|r| r[1].abs()).fold(0.0, f64::max);
+    let peak_t = rows.iter().map(|r| r[2].abs()).fold(0.0, f64::max);
+    let (mut es, mut et) = (0.0f64, 0.0f64);
+    let mut first_bad = None;
+    for (i, r) in rows.iter().enumerate() {
+        m.set_trial(r[0], 0.0).unwrap();
+        m.commit();
+        let ds = (m.stress() - r[1]).abs() / peak_s;
+        let dt = (m.tangent() - r[2]).abs() / peak_t;
+        if (ds > 1e-9 || dt > 1e-9) && first_bad.is_none() {
+            first_bad = Some(format!(
+                "row {i}: strain {} stress {} vs {}, tangent {} vs {}",
+                r[0],
+                m.stress(),
+                r[1],
+                m.tangent(),
+                r[2]
+            ));
+        }
+        es = es.max(ds);
+        et = et.max(dt);
+    }
+    println!(
+        "{case}: {} increments, max stress error {es:.2e} (of {peak_s}), max tangent error {et:.2e} (of {peak_t})",
+        rows.len()
+    );
+    if let Some(bad) = first_bad {
+        panic!("{case}: first disagreement at {bad}; max errors stress {es:e}, tangent {et:e}");
+    }
+}
+
+#[test]
+fn hysteretic_matches_opensees() {
+    let m = Hysteretic::new(
+        [(50.0, 0.002), (60.0, 0.01), (20.0, 0.03)],
+        [(-40.0, -0.0015), (-55.0, -0.012), (-15.0, -0.035)],
+        0.8,
+        0.2,
+        0.01,
+        0.02,
+        0.3,
+    );
+    check("hysteretic3", m.unwrap());
+    let m = Hysteretic::new(
+        [(50.0, 0.002), (60.0, 0.01), (-5.0, 0.03)],
+        [(-40.0, -0.0015), (-50.0, -0.008), (-4.0, -0.02)],
+        0.5,
+        0.4,
+        0.0,
+        0.0,
+        0.0,
+    );
+    check("hysteretic3_zero", m.unwrap());
+    let m = Hysteretic::bilinear(
+        [(50.0, 0.002), (65.0, 0.03)],
+        [(-45.0, -0.002), (-50.0, -0.04)],
+        1.0,
+        1.0,
+        0.0,
+        0.0,
+        0.5,
+    );
+    check("hysteretic2", m.unwrap());
+    let m = Hysteretic::bilinear(
+        [(50.0, 0.002), (30.0, 0.03)],
+        [(-45.0, -0.002), (-20.0, -0.04)],
+        0.3,
+        0.1,
+        0.05,
+        0.05,
+        0.0,
+    );
+    check("hysteretic2_pinch_soft", m.unwrap());
+}
+
+fn steel01() -> Box<dyn UniaxialMaterial> {
+    Box::new(Steel01::new(50.0, 29000.0, 0.02).unwrap())
+}
+
+fn steel02() -> Box<dyn UniaxialMaterial> {
+    Box::new(Steel02::with_transition(60.0, 29000.0, 0.01, 18.0, 0.925, 0.15).unwrap())
+}
+
+#[test]
+fn minmax_matches_opensees() {
+    check("minmax", MinMax::new(steel01(), -0.02, 0.03).unwrap());
+    check("minmax_min", MinMax::new(steel02(), -0.011, 1e16).unwrap());
+}
+
+#[test]
+fn series_matches_opensees() {
+    let elastic = Box::new(Elastic::new(58000.0).unwrap());
+    check(
+        "series_steel01",
+        Series::new(vec![steel01(), elastic]).unwrap(),
+    );
+    let hyst = Hysteretic::bilinear(
+        [(50.0, 0.002), (65.0, 0.03)],
+        [(-45.0, -0.002), (-50.0, -0.04)],
+        0.8,
+        0.3,
+        0.0,
+        0.0,
+        0.0,
+    )
+    .unwrap();
+    check(
+        "series_steel02",
+        Series::new(vec![steel02(), Box::new(hyst)]).unwrap(),
+    );
+}
+
+#[test]
+fn init_strain_matches_opensees() {
+    check(
+        "initstrain",
+        InitStrainMaterial::new(steel01(), 0.001).unwrap(),
+    );
+    check(
+        "initstrain_steel02",
+        InitStrainMaterial::new(steel02(), -0.003).unwrap(),
+    );
+}
+
+#[test]
+fn multilinear_matches_opensees() {
+    let m = MultiLinear::new(&[(0.002, 50.0), (0.01, 60.0), (0.03, 62.0)]).unwrap();
+    check("multilinear", m);
+    let m = MultiLinear::new(&[(0.002, 50.0), (0.005, 56.0), (0.01, 40.0), (0.03, 35.0)]).unwrap();
+    check("multilinear_soft", m);
+}
+
+#[test]
+fn fatigue_matches_opensees() {
+    let m = Fatigue::with_parameters(steel01(), 1.0, 0.03, -0.5, -1e16, 1e16).unwrap();
+    check("fatigue", m);
+    let m = Fatigue::with_parameters(steel02(), 1.0, 0.191, -0.458, -1e16, 0.045).unwrap();
+    check("fatigue_defaults", m);
+}
+
+#[test]
+fn concrete04_matches_opensees() {
+    check(
+        "concrete04",
+        Concrete04::new(-4.0, -0.002, -0.006, 3500.0).unwrap(),
+    );
+    let m = Concrete04::with_tension(-4.0, -0.002, -0.006, 3500.0, 0.4, 0.0008, 0.2).unwrap();
+    check("concrete04_tension", m);
+    let m = Concrete04::with_tension(-6.0, -0.0025, -0.012, 4000.0, 0.5, 0.001, 0.1).unwrap();
+    check("concrete04_beta", m);
+}
+
+#[test]
+fn steel_mpf_matches_opensees() {
+    let m = SteelMPF::new(60.0, 65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.15).unwrap();
+    check("steelmpf", m);
+    let m = SteelMPF::with_isotropic(
+        60.0,
+        55.0,
+        29000.0,
+        0.01,
+        0.02,
+        18.0,
+        0.9,
+        0.1,
+        [0.02, 1.0, 0.03, 1.5],
+    )
+    .unwrap();
+    check("steelmpf_iso", m);
+}

@@ -1,0 +1,167 @@
+//! Bad parameters of the OpenSees-named materials give `InvalidParameter` naming the material
+//! and the parameter (never a panic or a silently corrected value, as OpenSees does).
+
+use seisfe_kernel::{MaterialError, UniaxialMaterial};
+use seisfe_materials::*;
+
+fn named<T: std::fmt::Debug>(r: Result<T, MaterialError>, material: &str, parameter: &str) {
+    match r {
+        Err(MaterialError::InvalidParameter {
+            material: m,
+            parameter: p,
+            ..
+        }) => assert_eq!((m, p), (material, parameter)),
+        other => panic!("{material} {parameter}: expected InvalidParameter, got {other:?}"),
+    }
+}
+
+fn steel() -> Box<dyn UniaxialMaterial> {
+    Box::new(Steel01::new(50.0, 29000.0, 0.02).unwrap())
+}
+
+#[test]
+fn hysteretic_rejects_bad_backbones_and_factors() {
+    let pos = [(50.0, 0.002), (60.0, 0.01), (20.0, 0.03)];
+    let neg = [(-40.0, -0.0015), (-55.0, -0.012), (-15.0, -0.035)];
+    let h = |p, n, px| Hysteretic::new(p, n, px, 0.2, 0.0, 0.0, 0.0);
+    named(
+        h([(50.0, 0.002), (60.0, 0.001), (20.0, 0.03)], neg, 0.5),
+        "Hysteretic",
+        "e2p",
+    );
+    named(
+        h(pos, [(-40.0, 0.001), (-55.0, -0.012), (-15.0, -0.035)], 0.5),
+        "Hysteretic",
+        "e1n",
+    );
+    named(
+        h([(-5.0, 0.002), (60.0, 0.01), (20.0, 0.03)], neg, 0.5),
+        "Hysteretic",
+        "s1p",
+    );
+    named(h(pos, neg, 1.5), "Hysteretic", "pinchX");
+    named(h(pos, neg, f64::NAN), "Hysteretic", "pinchX");
+    named(
+        Hysteretic::bilinear(
+            [(50.0, 0.002), (65.0, 0.03)],
+            [(-45.0, -0.002), (-50.0, -0.001)],
+            1.0,
+            1.0,
+            0.0,
+            0.0,
+            -0.1,
+        ),
+        "Hysteretic",
+        "e2n",
+    );
+    named(
+        Hysteretic::new(pos, neg, 0.5, 0.2, 0.0, 0.0, -1.0),
+        "Hysteretic",
+        "beta",
+    );
+}
+
+#[test]
+fn wrappers_reject_bad_limits() {
+    named(MinMax::new(steel(), 0.01, -0.01), "MinMax", "-max");
+    named(MinMax::new(steel(), f64::NAN, 0.01), "MinMax", "-min");
+    named(
+        InitStrainMaterial::new(steel(), f64::INFINITY),
+        "InitStrainMaterial",
+        "eps0",
+    );
+    named(Series::new(Vec::new()), "Series", "materials");
+    named(
+        Series::with_iterations(vec![steel()], 0, 1e-10),
+        "Series",
+        "maxIter",
+    );
+    named(
+        Fatigue::with_parameters(steel(), 1.5, 0.191, -0.458, -1e16, 1e16),
+        "Fatigue",
+        "Dmax",
+    );
+    named(
+        Fatigue::with_parameters(steel(), 1.0, 0.191, 0.458, -1e16, 1e16),
+        "Fatigue",
+        "m",
+    );
+    named(
+        Fatigue::with_parameters(steel(), 1.0, -0.1, -0.458, -1e16, 1e16),
+        "Fatigue",
+        "E0",
+    );
+}
+
+#[test]
+fn multilinear_concrete04_and_steel_mpf_reject_bad_values() {
+    named(MultiLinear::new(&[(0.002, 50.0)]), "MultiLinear", "points");
+    named(
+        MultiLinear::new(&[(0.002, 50.0), (0.001, 60.0)]),
+        "MultiLinear",
+        "strain",
+    );
+    named(
+        MultiLinear::new(&[(0.002, -50.0), (0.01, 60.0)]),
+        "MultiLinear",
+        "s1",
+    );
+    named(
+        Concrete04::new(4.0, -0.002, -0.006, 3500.0),
+        "Concrete04",
+        "fpc",
+    );
+    named(
+        Concrete04::new(-4.0, -0.002, -0.006, 0.0),
+        "Concrete04",
+        "Ec0",
+    );
+    named(
+        Concrete04::with_tension(-4.0, -0.002, -0.006, 3500.0, -0.4, 0.001, 0.1),
+        "Concrete04",
+        "ft",
+    );
+    named(
+        Concrete04::with_tension(-4.0, -0.002, -0.006, 3500.0, 0.4, 0.0001, 0.1),
+        "Concrete04",
+        "etu",
+    );
+    named(
+        Concrete04::with_tension(-4.0, -0.002, -0.006, 3500.0, 0.4, 0.001, 0.0),
+        "Concrete04",
+        "beta",
+    );
+    named(
+        SteelMPF::new(60.0, -65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.15),
+        "SteelMPF",
+        "fyn",
+    );
+    named(
+        SteelMPF::new(60.0, 65.0, 29000.0, 1.0, 0.015, 20.0, 0.925, 0.15),
+        "SteelMPF",
+        "bp",
+    );
+    named(
+        SteelMPF::new(60.0, 65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.0),
+        "SteelMPF",
+        "cR2",
+    );
+}
+
+#[test]
+fn non_finite_trial_strain_is_refused() {
+    let mut m: Vec<Box<dyn UniaxialMaterial>> = vec![
+        Box::new(MinMax::new(steel(), -0.01, 0.01).unwrap()),
+        Box::new(Series::new(vec![steel(), steel()]).unwrap()),
+        Box::new(Fatigue::new(steel()).unwrap()),
+        Box::new(Concrete04::new(-4.0, -0.002, -0.006, 3500.0).unwrap()),
+        Box::new(MultiLinear::new(&[(0.002, 50.0), (0.01, 60.0)]).unwrap()),
+    ];
+    for m in &mut m {
+        let name = m.type_name();
+        assert!(
+            matches!(m.set_trial(f64::NAN, 0.0), Err(MaterialError::NonFinite { material, .. }) if material == name),
+            "{name}"
+        );
+    }
+}
