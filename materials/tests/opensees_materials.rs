@@ -193,3 +193,50 @@ fn steel_mpf_matches_opensees() {
     .unwrap();
     check("steelmpf_iso", m);
 }
+
+fn imk(n_factor: f64) -> ImkParameters {
+    ImkParameters {
+        ke: 10000.0,
+        alpha_pos: 0.03,
+        alpha_neg: 0.03,
+        my_pos: 100.0,
+        my_neg: -100.0,
+        lambda: [1.5; 4],
+        c: [1.0; 4],
+        theta_p_pos: 0.025,
+        theta_p_neg: 0.025,
+        theta_pc_pos: 0.3,
+        theta_pc_neg: 0.3,
+        res_pos: 0.4,
+        res_neg: 0.4,
+        theta_u_pos: 0.4,
+        theta_u_neg: 0.4,
+        d_pos: 1.0,
+        d_neg: 1.0,
+        n_factor,
+    }
+}
+
+#[test]
+fn mod_imk_peak_oriented_matches_opensees() {
+    check("modimk", ModIMKPeakOriented::new(imk(0.0)).unwrap());
+    let p = ImkParameters {
+        alpha_pos: 0.02,
+        alpha_neg: 0.04,
+        my_neg: -80.0,
+        lambda: [0.6, 0.8, 1.0, 0.7],
+        c: [1.2, 1.0, 1.1, 0.9],
+        theta_p_pos: 0.02,
+        theta_p_neg: 0.03,
+        theta_pc_pos: 0.06,
+        theta_pc_neg: 0.08,
+        res_pos: 0.3,
+        res_neg: 0.2,
+        theta_u_pos: 0.09,
+        theta_u_neg: 0.12,
+        d_pos: 1.0,
+        d_neg: 0.8,
+        ..imk(10.0)
+    };
+    check("modimk_n", ModIMKPeakOriented::new(p).unwrap());
+}

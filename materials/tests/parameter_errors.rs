@@ -165,3 +165,66 @@ fn non_finite_trial_strain_is_refused() {
         );
     }
 }
+
+#[test]
+fn mod_imk_rejects_bad_parameters() {
+    let p = ImkParameters {
+        ke: 10000.0,
+        alpha_pos: 0.03,
+        alpha_neg: 0.03,
+        my_pos: 100.0,
+        my_neg: -100.0,
+        lambda: [1.5; 4],
+        c: [1.0; 4],
+        theta_p_pos: 0.025,
+        theta_p_neg: 0.025,
+        theta_pc_pos: 0.3,
+        theta_pc_neg: 0.3,
+        res_pos: 0.4,
+        res_neg: 0.4,
+        theta_u_pos: 0.4,
+        theta_u_neg: 0.4,
+        d_pos: 1.0,
+        d_neg: 1.0,
+        n_factor: 0.0,
+    };
+    assert!(ModIMKPeakOriented::new(p).is_ok());
+    let m = "ModIMKPeakOriented";
+    named(
+        ModIMKPeakOriented::new(ImkParameters { my_neg: 100.0, ..p }),
+        m,
+        "My_neg",
+    );
+    named(
+        ModIMKPeakOriented::new(ImkParameters {
+            theta_pc_pos: 0.0,
+            ..p
+        }),
+        m,
+        "theta_pc_pos",
+    );
+    named(
+        ModIMKPeakOriented::new(ImkParameters {
+            lambda: [1.0, -1.0, 1.0, 1.0],
+            ..p
+        }),
+        m,
+        "Lamda_C",
+    );
+    named(
+        ModIMKPeakOriented::new(ImkParameters {
+            theta_u_pos: 0.005,
+            ..p
+        }),
+        m,
+        "theta_u_pos",
+    );
+    named(
+        ModIMKPeakOriented::new(ImkParameters {
+            n_factor: f64::NAN,
+            ..p
+        }),
+        m,
+        "nFactor",
+    );
+}

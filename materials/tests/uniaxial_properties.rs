@@ -218,6 +218,32 @@ fn cases() -> Vec<Case> {
             0.0021,
             29000.0,
         ),
+        case(
+            "ModIMKPeakOriented",
+            ModIMKPeakOriented::new(ImkParameters {
+                ke: 10000.0,
+                alpha_pos: 0.02,
+                alpha_neg: 0.04,
+                my_pos: 100.0,
+                my_neg: -80.0,
+                lambda: [0.6, 0.8, 1.0, 0.7],
+                c: [1.2, 1.0, 1.1, 0.9],
+                theta_p_pos: 0.02,
+                theta_p_neg: 0.03,
+                theta_pc_pos: 0.06,
+                theta_pc_neg: 0.08,
+                res_pos: 0.3,
+                res_neg: 0.2,
+                theta_u_pos: 0.09,
+                theta_u_neg: 0.12,
+                d_pos: 1.0,
+                d_neg: 0.8,
+                n_factor: 0.0,
+            })
+            .unwrap(),
+            0.01,
+            10000.0,
+        ),
     ]
 }
 
