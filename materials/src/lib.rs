@@ -27,6 +27,6 @@ pub use section::{
 pub use uniaxial::{bracketed_newton, BoucWen};
 pub use uniaxial::{
     Concrete01, Concrete02, Concrete04, Elastic, ElasticBilin, ElasticMultiLinear, ElasticPP,
-    ElasticPPGap, Fatigue, Hysteretic, ImkParameters, InitStrainMaterial, MinMax,
+    ElasticPPGap, Fatigue, Hysteretic, IMKBilin, ImkParameters, InitStrainMaterial, MinMax,
     ModIMKPeakOriented, MultiLinear, Parallel, Series, Steel01, Steel02, SteelMPF, Viscous, ENT,
 };

@@ -158,7 +158,8 @@ fn multilinear_matches_opensees() {
 #[test]
 fn fatigue_matches_opensees() {
     let m = Fatigue::with_parameters(steel01(), 1.0, 0.03, -0.5, -1e16, 1e16).unwrap();
-    check("fatigue", m);
+    check("fatigue", m.clone());
+    check("fatigue_nozero", m);
     let m = Fatigue::with_parameters(steel02(), 1.0, 0.191, -0.458, -1e16, 0.045).unwrap();
     check("fatigue_defaults", m);
 }
@@ -178,7 +179,8 @@ fn concrete04_matches_opensees() {
 #[test]
 fn steel_mpf_matches_opensees() {
     let m = SteelMPF::new(60.0, 65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.15).unwrap();
-    check("steelmpf", m);
+    check("steelmpf", m.clone());
+    check("steelmpf_nozero", m);
     let m = SteelMPF::with_isotropic(
         60.0,
         55.0,
@@ -239,4 +241,24 @@ fn mod_imk_peak_oriented_matches_opensees() {
         ..imk(10.0)
     };
     check("modimk_n", ModIMKPeakOriented::new(p).unwrap());
+    let p = ImkParameters { n_factor: 0.0, ..p };
+    check("modimk_nozero", ModIMKPeakOriented::new(p).unwrap());
+}
+
+#[test]
+fn imk_bilin_matches_opensees() {
+    let side = [0.025, 0.3, 0.4, 100.0, 1.1, 0.4];
+    let m = IMKBilin::new(10000.0, side, side, [1.5; 3], [1.0; 3], [1.0, 1.0]).unwrap();
+    check("imkbilin", m);
+    let m = IMKBilin::new(
+        10000.0,
+        [0.02, 0.06, 0.09, 100.0, 1.15, 0.3],
+        [0.03, 0.08, 0.12, 80.0, 1.2, 0.2],
+        [0.6, 0.8, 0.7],
+        [1.2, 1.0, 0.9],
+        [1.0, 0.8],
+    )
+    .unwrap();
+    check("imkbilin_asym", m.clone());
+    check("imkbilin_nozero", m);
 }

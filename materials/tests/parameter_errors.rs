@@ -228,3 +228,50 @@ fn mod_imk_rejects_bad_parameters() {
         "nFactor",
     );
 }
+
+#[test]
+fn imk_bilin_rejects_bad_parameters() {
+    let side = [0.025, 0.3, 0.4, 100.0, 1.1, 0.4];
+    let ok = IMKBilin::new(10000.0, side, side, [1.5; 3], [1.0; 3], [1.0, 1.0]);
+    assert!(ok.is_ok());
+    let m = "IMKBilin";
+    named(
+        IMKBilin::new(-1.0, side, side, [1.5; 3], [1.0; 3], [1.0, 1.0]),
+        m,
+        "Ke",
+    );
+    named(
+        IMKBilin::new(
+            10000.0,
+            [0.025, 0.3, 0.4, 100.0, 0.9, 0.4],
+            side,
+            [1.5; 3],
+            [1.0; 3],
+            [1.0, 1.0],
+        ),
+        m,
+        "FmaxFy_pos",
+    );
+    named(
+        IMKBilin::new(
+            10000.0,
+            side,
+            [0.0, 0.3, 0.4, 100.0, 1.1, 0.4],
+            [1.5; 3],
+            [1.0; 3],
+            [1.0, 1.0],
+        ),
+        m,
+        "dp_neg",
+    );
+    named(
+        IMKBilin::new(10000.0, side, side, [1.5, 0.0, 1.5], [1.0; 3], [1.0, 1.0]),
+        m,
+        "LamdaC",
+    );
+    named(
+        IMKBilin::new(10000.0, side, side, [1.5; 3], [1.0; 3], [1.0, -1.0]),
+        m,
+        "D_neg",
+    );
+}

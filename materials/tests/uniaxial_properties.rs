@@ -13,6 +13,9 @@ struct Case {
     material: Box<dyn UniaxialMaterial>,
     strain: f64,
     stiffness: f64,
+    /// The tangent is the secant of the step from the committed state (OpenSees's `IMKBilin`),
+    /// checked as such instead of against the derivative.
+    secant: bool,
 }
 
 fn case(
@@ -26,6 +29,7 @@ fn case(
         material: Box::new(m),
         strain,
         stiffness,
+        secant: false,
     }
 }
 
@@ -244,6 +248,23 @@ fn cases() -> Vec<Case> {
             0.01,
             10000.0,
         ),
+        Case {
+            secant: true,
+            ..case(
+                "IMKBilin",
+                IMKBilin::new(
+                    10000.0,
+                    [0.02, 0.06, 0.09, 100.0, 1.15, 0.3],
+                    [0.03, 0.08, 0.12, 80.0, 1.2, 0.2],
+                    [0.6, 0.8, 0.7],
+                    [1.2, 1.0, 0.9],
+                    [1.0, 0.8],
+                )
+                .unwrap(),
+                0.01,
+                10000.0,
+            )
+        },
     ]
 }
 
@@ -305,6 +326,18 @@ proptest! {
             let eps = x * c.strain;
             let tol = 1e-6 * c.stiffness;
             let h = 1e-8 * c.strain;
+            if c.secant {
+                let (e0, s0, k0) = (m.strain(), m.stress(), m.tangent());
+                m.set_trial(eps, rate).unwrap();
+                // A failed material keeps zero stress and its last tangent (OpenSees).
+                let failed = m.stress() == 0.0 && s0 == 0.0 && m.tangent() == k0;
+                if eps != e0 && !failed {
+                    let secant = (m.stress() - s0) / (eps - e0);
+                    let k = if secant == 0.0 { 1e-6 } else { secant };
+                    prop_assert!((m.tangent() - k).abs() <= 1e-9 * c.stiffness, "{}: tangent {} vs secant {}", c.name, m.tangent(), k);
+                }
+                continue;
+            }
             // Warm-up trials around `eps` (a no-op for path-independent trials).
             for e in [eps, eps + 0.5 * h, eps - 0.5 * h] {
                 m.set_trial(e, rate).unwrap();

@@ -6,9 +6,6 @@ use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
 const NAME: &str = "SteelMPF";
 
-/// First loadings with `|ε|` at most this stay at the origin (OpenSees's `strainTol`).
-const ORIGIN: f64 = 1.0e-14;
-
 /// One Menegotto-Pinto curve in a side's own orientation (negative side mirrored): from the
 /// reversal point `(er, sigr)` toward the asymptote intersection `(e0, sig0)` with exponent `r`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -189,25 +186,15 @@ impl SteelMPF {
                 extreme: 0.0,
             };
         }
-        t.inc = if e < -ORIGIN {
-            -1
-        } else if e > ORIGIN {
-            1
-        } else {
-            0
-        };
-        // OpenSees 3.7 counts the first reversal as half cycle 1 (the first loading as 0).
-        t.nloop = 0;
-        if t.inc == 0 {
-            t.stress = 0.0;
-            t.tangent = self.e0;
-        } else {
-            let s = usize::from(t.inc < 0);
-            let sign = f64::from(t.inc);
-            let (sig, k) = t.side[s].cur.eval(sign * e, self.b[s]);
-            t.stress = sign * sig;
-            t.tangent = k;
-        }
+        // OpenSees 3.7: a first strain of exactly zero loads toward the positive side but
+        // counts no half cycle (so the first reversal is then half cycle 1, else 2).
+        t.inc = if e < 0.0 { -1 } else { 1 };
+        t.nloop = if e == 0.0 { 0 } else { 1 };
+        let s = usize::from(t.inc < 0);
+        let sign = f64::from(t.inc);
+        let (sig, k) = t.side[s].cur.eval(sign * e, self.b[s]);
+        t.stress = sign * sig;
+        t.tangent = k;
     }
 
     /// A reversal: a new curve toward side `s` from the committed point (local coordinates).

@@ -101,6 +101,22 @@ CASES = {
     'steelmpf': (
         [['SteelMPF', 1, 60.0, 65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.15]],
         STEEL_PEAKS, 600),
+    # the path without its initial zero strain: OpenSees then counts the first loading as a
+    # half cycle (SteelMPF's R at the first reversal differs)
+    'steelmpf_nozero': (
+        [['SteelMPF', 1, 60.0, 65.0, 29000.0, 0.02, 0.015, 20.0, 0.925, 0.15]],
+        STEEL_PEAKS, 600),
+    'fatigue_nozero': (
+        [['Steel01', 1, 50.0, 29000.0, 0.02], ['Fatigue', 2, 1, '-E0', 0.03, '-m', -0.5]],
+        STEEL_PEAKS + [0.03, -0.03, 0.03, -0.03, 0.0], 600),
+    'modimk_nozero': (
+        [['ModIMKPeakOriented', 1, 10000.0, 0.02, 0.04, 100.0, -80.0, 0.6, 0.8, 1.0, 0.7,
+          1.2, 1.0, 1.1, 0.9, 0.02, 0.03, 0.06, 0.08, 0.3, 0.2, 0.09, 0.12, 1.0, 0.8]],
+        IMK_PEAKS, 600),
+    'imkbilin_nozero': (
+        [['IMKBilin', 1, 10000.0, 0.02, 0.06, 0.09, 100.0, 1.15, 0.3, 0.03, 0.08, 0.12, 80.0, 1.2,
+          0.2, 0.6, 0.8, 0.7, 1.2, 1.0, 0.9, 1.0, 0.8]],
+        IMK_PEAKS, 600),
     'steelmpf_iso': (
         [['SteelMPF', 1, 60.0, 55.0, 29000.0, 0.01, 0.02, 18.0, 0.9, 0.1, 0.02, 1.0, 0.03, 1.5]],
         STEEL_PEAKS, 600),
@@ -112,6 +128,14 @@ CASES = {
         [['ModIMKPeakOriented', 1, 10000.0, 0.02, 0.04, 100.0, -80.0, 0.6, 0.8, 1.0, 0.7,
           1.2, 1.0, 1.1, 0.9, 0.02, 0.03, 0.06, 0.08, 0.3, 0.2, 0.09, 0.12, 1.0, 0.8, 10.0]],
         IMK_PEAKS, 600),
+    'imkbilin': (
+        [['IMKBilin', 1, 10000.0, 0.025, 0.3, 0.4, 100.0, 1.1, 0.4, 0.025, 0.3, 0.4, 100.0, 1.1,
+          0.4, 1.5, 1.5, 1.5, 1.0, 1.0, 1.0, 1.0, 1.0]],
+        IMK_PEAKS, 600),
+    'imkbilin_asym': (
+        [['IMKBilin', 1, 10000.0, 0.02, 0.06, 0.09, 100.0, 1.15, 0.3, 0.03, 0.08, 0.12, 80.0, 1.2,
+          0.2, 0.6, 0.8, 0.7, 1.2, 1.0, 0.9, 1.0, 0.8]],
+        IMK_PEAKS, 600),
 }
 
 
@@ -122,7 +146,10 @@ def run(name, mats, peaks, n):
         ops.uniaxialMaterial(*m)
     ops.testUniaxialMaterial(mats[-1][1])
     rows = []
-    for e in path(peaks, n):
+    strains = path(peaks, n)
+    if name.endswith('_nozero'):
+        strains = strains[1:]
+    for e in strains:
         ops.setStrain(float(e))
         rows.append((e, ops.getStress(), ops.getTangent()))
     with open(os.path.join(HERE, name + '.csv'), 'w') as f:
