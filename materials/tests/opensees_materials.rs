@@ -243,6 +243,7 @@ fn mod_imk_peak_oriented_matches_opensees() {
     check("modimk_n", ModIMKPeakOriented::new(p).unwrap());
     let p = ImkParameters { n_factor: 0.0, ..p };
     check("modimk_nozero", ModIMKPeakOriented::new(p).unwrap());
+    check("modimk_nan_nozero", ModIMKPeakOriented::new(p).unwrap());
 }
 
 #[test]

@@ -231,7 +231,9 @@ fn cases() -> Vec<Case> {
                 my_pos: 100.0,
                 my_neg: -80.0,
                 lambda: [0.6, 0.8, 1.0, 0.7],
-                c: [1.2, 1.0, 1.1, 0.9],
+                // Integer exponents: a non-integer power of a negative energy ratio is NaN in
+                // OpenSees, and its force can then be undefined (refused here).
+                c: [1.0; 4],
                 theta_p_pos: 0.02,
                 theta_p_neg: 0.03,
                 theta_pc_pos: 0.06,

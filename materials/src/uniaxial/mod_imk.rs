@@ -10,6 +10,9 @@ const NAME: &str = "ModIMKPeakOriented";
 /// OpenSees's tangent on the residual and failed branches.
 const FLAT: f64 = 1.0e-7;
 
+/// A force OpenSees leaves undefined (an envelope of NaN parameters): refused by `set_trial`.
+const UNDEFINED: (f64, f64) = (f64::NAN, f64::NAN);
+
 /// The parameters of `uniaxialMaterial ModIMKPeakOriented`, in OpenSees's order and with its
 /// meaning (`_pos`/`_neg` the two loading directions; negative-direction values as OpenSees
 /// takes them: `my_neg < 0`, all rotations positive).
@@ -115,7 +118,7 @@ struct Envelope {
 
 impl Envelope {
     /// The positive backbone at `d` (may clip `d` to the fracture deformation and stop).
-    fn positive(&self, d: &mut f64, stop: &mut bool) -> (f64, f64) {
+    fn positive(&self, d: &mut f64, stop: &mut bool) -> Option<(f64, f64)> {
         let (k, cap) = (self.stiffness, self.cap);
         let dy = self.fy / k;
         let (f, ek);
@@ -151,18 +154,18 @@ impl Envelope {
                 (f, ek) = (res + *d * FLAT, FLAT);
             }
         } else {
-            return (f64::NAN, f64::NAN);
+            return None;
         }
         if *d >= self.fracture {
             *d = self.fracture;
             *stop = true;
-            return (1.0e-10, FLAT);
+            return Some((1.0e-10, FLAT));
         }
-        (f, ek)
+        Some((f, ek))
     }
 
     /// The negative backbone at `d` (`fy`, `cap`, `fracture` negative).
-    fn negative(&self, d: &mut f64, stop: &mut bool) -> (f64, f64) {
+    fn negative(&self, d: &mut f64, stop: &mut bool) -> Option<(f64, f64)> {
         let (k, cap) = (self.stiffness, self.cap);
         let dy = self.fy / k;
         let (f, ek);
@@ -198,14 +201,14 @@ impl Envelope {
                 (f, ek) = (res + FLAT * *d, FLAT);
             }
         } else {
-            return (f64::NAN, f64::NAN);
+            return None;
         }
         if *d <= self.fracture {
             *d = self.fracture;
             *stop = true;
-            return (1.0e-10, FLAT);
+            return Some((1.0e-10, FLAT));
         }
-        (f, ek)
+        Some((f, ek))
     }
 }
 
@@ -222,8 +225,10 @@ impl Envelope {
 /// and the slopes are modified as in Ibarra and Krawinkler (2005) for a spring in series with
 /// an elastic member. OpenSees's algorithm in every branch, including its small offsets
 /// (`1e-10`), the `1e-7` tangent on the residual and failed branches and its test
-/// `E_total >= E_C && λ_C == 0` for a full post-capping deterioration; only where OpenSees's
-/// deterioration factor is NaN (see [`cyclic_beta`]) does seisfe differ.
+/// `E_total >= E_C && λ_C == 0` for a full post-capping deterioration. A NaN deterioration
+/// factor (a negative energy ratio to a non-integer power) propagates as in OpenSees (the
+/// material then follows its backbone); where OpenSees's force would be undefined (an
+/// envelope of NaN parameters), `set_trial` returns `MaterialError::NonFinite`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModIMKPeakOriented {
     p: ImkParameters,
@@ -408,7 +413,7 @@ impl ModIMKPeakOriented {
     fn degrade_unloading(&self, t: &mut State) {
         let p = &self.p;
         if p.lambda[3] != 0.0 {
-            let mut beta = cyclic_beta(t.e_cycle - t.rse(), t.e_k - (t.e_total - t.rse()), p.c[3]);
+            let mut beta = ((t.e_cycle - t.rse()) / (t.e_k - (t.e_total - t.rse()))).powf(p.c[3]);
             if t.e_total - t.rse() >= t.e_k {
                 beta = 1.0;
             }
@@ -490,7 +495,10 @@ impl ModIMKPeakOriented {
         }
         let (f, mut ek);
         if *d >= t.dmax {
-            (f, ek) = self.pos_envelope(t).positive(d, &mut t.stop);
+            (f, ek) = self
+                .pos_envelope(t)
+                .positive(d, &mut t.stop)
+                .unwrap_or(UNDEFINED);
             t.dmax = *d;
             t.fmax = f;
             t.dlst_pos = t.dmax + 1.0e-10;
@@ -499,7 +507,9 @@ impl ModIMKPeakOriented {
             let env = self.pos_envelope(t);
             let mut dmax = t.dmax;
             // The tangent of this call is overwritten below, as in OpenSees.
-            (t.fmax, _) = env.positive(&mut dmax, &mut t.stop);
+            if let Some((f, _)) = env.positive(&mut dmax, &mut t.stop) {
+                t.fmax = f;
+            }
             t.dmax = dmax;
             if *d <= t.sn {
                 ek = t.ek_unload;
@@ -530,9 +540,15 @@ impl ModIMKPeakOriented {
                 }
             }
         } else if *d > 0.0 {
-            (f, ek) = self.pos_envelope(t).positive(d, &mut t.stop);
+            (f, ek) = self
+                .pos_envelope(t)
+                .positive(d, &mut t.stop)
+                .unwrap_or(UNDEFINED);
         } else {
-            (f, ek) = self.neg_envelope(t).negative(d, &mut t.stop);
+            (f, ek) = self
+                .neg_envelope(t)
+                .negative(d, &mut t.stop)
+                .unwrap_or(UNDEFINED);
         }
         (f, ek)
     }
@@ -564,7 +580,10 @@ impl ModIMKPeakOriented {
         }
         let (f, mut ek);
         if *d <= t.dmin {
-            (f, ek) = self.neg_envelope(t).negative(d, &mut t.stop);
+            (f, ek) = self
+                .neg_envelope(t)
+                .negative(d, &mut t.stop)
+                .unwrap_or(UNDEFINED);
             t.dmin = *d;
             t.fmin = f;
             t.dlst_neg = t.dmin - 1.0e-10;
@@ -572,7 +591,9 @@ impl ModIMKPeakOriented {
         } else if t.sp.abs() > 1.0e-10 {
             let env = self.neg_envelope(t);
             let mut dmin = t.dmin;
-            (t.fmin, _) = env.negative(&mut dmin, &mut t.stop);
+            if let Some((f, _)) = env.negative(&mut dmin, &mut t.stop) {
+                t.fmin = f;
+            }
             t.dmin = dmin;
             if *d >= t.sp {
                 ek = t.ek_unload;
@@ -603,9 +624,15 @@ impl ModIMKPeakOriented {
                 }
             }
         } else if *d > 0.0 {
-            (f, ek) = self.pos_envelope(t).positive(d, &mut t.stop);
+            (f, ek) = self
+                .pos_envelope(t)
+                .positive(d, &mut t.stop)
+                .unwrap_or(UNDEFINED);
         } else {
-            (f, ek) = self.neg_envelope(t).negative(d, &mut t.stop);
+            (f, ek) = self
+                .neg_envelope(t)
+                .negative(d, &mut t.stop)
+                .unwrap_or(UNDEFINED);
         }
         (f, ek)
     }
@@ -624,7 +651,7 @@ impl ModIMKPeakOriented {
         } else {
             let beta = |lambda: f64, reference: f64, c: f64| {
                 let b: f64 = if lambda != 0.0 {
-                    cyclic_beta(t.e_cycle, reference - t.e_total, c)
+                    (t.e_cycle / (reference - t.e_total)).powf(c)
                 } else {
                     0.0
                 };
@@ -667,7 +694,7 @@ impl ModIMKPeakOriented {
                     fracture: -p.theta_u_neg,
                 };
                 let mut dmin = t.dmin;
-                let (f_member, _) = env.negative(&mut dmin, &mut t.stop);
+                let (f_member, _) = env.negative(&mut dmin, &mut t.stop).unwrap_or(UNDEFINED);
                 t.dmin = dmin - f_member / p.ke;
             } else {
                 t.dmin *= 1.0 + beta_a;
@@ -704,7 +731,7 @@ impl ModIMKPeakOriented {
                     fracture: p.theta_u_pos,
                 };
                 let mut dmax = t.dmax;
-                let (f_member, _) = env.positive(&mut dmax, &mut t.stop);
+                let (f_member, _) = env.positive(&mut dmax, &mut t.stop).unwrap_or(UNDEFINED);
                 t.dmax = dmax - f_member / p.ke;
             } else {
                 t.dmax *= 1.0 + beta_a;
@@ -716,21 +743,6 @@ impl ModIMKPeakOriented {
                 / (t.ek_hard_pos - t.cap_slope_pos * t.ke);
             t.cp_pos = if c1 > c2 { c1 } else { c2 };
         }
-    }
-}
-
-/// The deterioration factor `β = (E_i / E_left)^c` (Lignos and Krawinkler 2011, Eq. 1) as
-/// OpenSees computes it; where that power is NaN (a negative ratio to a non-integer power,
-/// after which OpenSees's state is undefined) it is 1 once the reference energy is used up
-/// (`E_left <= 0`) and 0 otherwise.
-fn cyclic_beta(energy: f64, left: f64, c: f64) -> f64 {
-    let beta = (energy / left).powf(c);
-    if !beta.is_nan() {
-        beta
-    } else if left <= 0.0 {
-        1.0
-    } else {
-        0.0
     }
 }
 
