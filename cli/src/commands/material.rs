@@ -192,6 +192,16 @@ pub fn uniaxial(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             }
             boxed(Parallel::new(mats), &cmd)?
         }
+        "Hysteretic" => super::material_more::hysteretic(a, &cmd)?,
+        "MinMax" => super::material_more::min_max(s, a, &cmd)?,
+        "Series" => super::material_more::series(s, a, &cmd)?,
+        "InitStrainMaterial" | "InitStrain" => super::material_more::init_strain(s, a, &cmd)?,
+        "MultiLinear" => super::material_more::multi_linear(a, &cmd)?,
+        "Fatigue" => super::material_more::fatigue(s, a, &cmd)?,
+        "Concrete04" => super::material_more::concrete04(a, &cmd)?,
+        "SteelMPF" => super::material_more::steel_mpf(a, &cmd)?,
+        "ModIMKPeakOriented" => super::material_more::mod_imk_peak_oriented(a, &cmd)?,
+        "IMKBilin" => super::material_more::imk_bilin(a, &cmd)?,
         other => {
             return Err(CliError::input(
                 "uniaxialMaterial",

@@ -4,6 +4,7 @@ pub mod analysis;
 pub mod element;
 pub mod load;
 pub mod material;
+pub mod material_more;
 pub mod model;
 pub mod path_time;
 pub mod query;
