@@ -10,6 +10,9 @@ impl BuildContext for Session {
     fn ndm(&mut self, command: &str) -> Result<usize, CliError> {
         Ok(self.domain(command)?.ndm())
     }
+    fn note(&mut self, message: String) {
+        Session::note(self, message);
+    }
 
     fn material(&mut self, tag: u32, command: &str) -> Result<Box<dyn UniaxialMaterial>, CliError> {
         material_by_tag(self, tag, command)

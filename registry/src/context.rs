@@ -63,4 +63,7 @@ pub trait BuildContext {
         nodes: &[u32],
         command: &str,
     ) -> Result<ElementNodes, Error>;
+    /// Says `message` once to the user (a deliberate difference from OpenSees); by default
+    /// nothing.
+    fn note(&mut self, _message: String) {}
 }

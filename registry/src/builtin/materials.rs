@@ -85,6 +85,72 @@ pub fn entries() -> Vec<Entry<MaterialFactory>> {
             not_yet: "`-factors`",
             build: parallel,
         },
+        Entry {
+            name: "Hysteretic",
+            usage: "`s1p e1p s2p e2p <s3p e3p> s1n e1n s2n e2n <s3n e3n> pinchX pinchY damage1 damage2 <beta>`",
+            not_yet: "",
+            build: super::materials_more::hysteretic,
+        },
+        Entry {
+            name: "MinMax",
+            usage: "`otherTag <-min minStrain> <-max maxStrain>`",
+            not_yet: "",
+            build: super::materials_more::min_max,
+        },
+        Entry {
+            name: "Series",
+            usage: "`tag1 tag2 ...`",
+            not_yet: "",
+            build: super::materials_more::series,
+        },
+        Entry {
+            name: "InitStrainMaterial",
+            usage: "`otherTag eps0`",
+            not_yet: "",
+            build: super::materials_more::init_strain,
+        },
+        Entry {
+            name: "InitStrain",
+            usage: "`otherTag eps0` (alias of `InitStrainMaterial`)",
+            not_yet: "",
+            build: super::materials_more::init_strain,
+        },
+        Entry {
+            name: "MultiLinear",
+            usage: "`e1 s1 e2 s2 ...`",
+            not_yet: "",
+            build: super::materials_more::multi_linear,
+        },
+        Entry {
+            name: "Fatigue",
+            usage: "`otherTag <-Dmax D> <-E0 E0> <-m m> <-min min> <-max max>`",
+            not_yet: "",
+            build: super::materials_more::fatigue,
+        },
+        Entry {
+            name: "Concrete04",
+            usage: "`fpc epsc0 epscu Ec0 <ft etu <beta>>`",
+            not_yet: "",
+            build: super::materials_more::concrete04,
+        },
+        Entry {
+            name: "SteelMPF",
+            usage: "`fyp fyn E0 bp bn R0 cR1 cR2 <a1 a2 a3 a4>`",
+            not_yet: "",
+            build: super::materials_more::steel_mpf,
+        },
+        Entry {
+            name: "ModIMKPeakOriented",
+            usage: "`Ke alphaPos alphaNeg My_pos My_neg Lamda_S Lamda_C Lamda_A Lamda_K c_S c_C c_A c_K theta_p_pos theta_p_neg theta_pc_pos theta_pc_neg Res_pos Res_neg theta_u_pos theta_u_neg D_pos D_neg <nFactor>`",
+            not_yet: "",
+            build: super::materials_more::mod_imk_peak_oriented,
+        },
+        Entry {
+            name: "IMKBilin",
+            usage: "`Ke dp_pos dpc_pos du_pos Fy_pos FmaxFy_pos FresFy_pos dp_neg dpc_neg du_neg Fy_neg FmaxFy_neg FresFy_neg LamdaS LamdaC LamdaK Cs Cc Ck D_pos D_neg`",
+            not_yet: "",
+            build: super::materials_more::imk_bilin,
+        },
     ]
 }
 

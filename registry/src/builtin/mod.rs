@@ -3,6 +3,7 @@
 
 pub mod elements;
 pub mod materials;
+mod materials_more;
 pub mod sections;
 
 use crate::table::Registry;
