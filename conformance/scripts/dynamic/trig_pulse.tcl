@@ -1,0 +1,25 @@
+wipe
+model basic -ndm 1 -ndf 1
+for {set i 1} {$i <= 4} {incr i} { node $i 0.0 }
+fix 1 1
+mass 2 100.0; mass 3 100.0; mass 4 80.0
+uniaxialMaterial Elastic 1 40000.0
+uniaxialMaterial Elastic 2 32000.0
+uniaxialMaterial Elastic 3 24000.0
+for {set i 1} {$i <= 3} {incr i} { element zeroLength $i $i [expr $i+1] -mat $i -dir 1 }
+timeSeries Trig 1 0.0 0.5 0.5 -factor 3.0
+pattern UniformExcitation 1 1 -accel 1
+
+recorder Node -file disp.out -time -precision 16 -node 2 3 4 -dof 1 disp
+recorder Node -file vel.out -time -precision 16 -node 2 3 4 -dof 1 vel
+recorder Node -file accel.out -time -precision 16 -node 2 3 4 -dof 1 accel
+recorder Element -file force.out -time -precision 16 -ele 1 2 3 force
+
+constraints Plain
+numberer Plain
+system BandGeneral
+test NormDispIncr 1e-12 30
+algorithm Newton
+integrator Newmark 0.5 0.25
+analysis Transient
+analyze 200 0.01

@@ -1,0 +1,38 @@
+wipe
+model basic -ndm 2 -ndf 3
+node 1 0 0; node 2 0 1.5; node 3 0 3.0
+fix 1 1 1 1
+
+uniaxialMaterial Steel01 1 350000.0 200e6 0.01
+uniaxialMaterial Concrete01 2 -30000.0 -0.002 -6000.0 -0.005
+section Fiber 1 {
+    fiber -0.16 0.16 0.0005 1
+    fiber -0.16 -0.16 0.0005 1
+    fiber 0.16 0.16 0.0005 1
+    fiber 0.16 -0.16 0.0005 1
+    patch rect 2 10 2 -0.2 -0.2 0.2 0.2
+}
+geomTransf Linear 1
+beamIntegration Lobatto 1 1 4
+element forceBeamColumn 1 1 2 1 1
+element forceBeamColumn 2 2 3 1 1
+recorder Node -file top.out -time -precision 16 -node 3 -dof 1 2 3 disp
+recorder Node -file base.out -time -precision 16 -node 1 -dof 1 2 3 reaction
+recorder Element -file secforce.out -time -precision 16 -ele 1 section 1 force
+recorder Element -file secdef.out -time -precision 16 -ele 1 section 1 deformation
+recorder Element -file steel.out -time -precision 16 -ele 1 section 1 fiber 0.16 0.16 stress
+recorder Element -file conc.out -time -precision 16 -ele 1 section 1 fiber -0.18 0.0 strain
+timeSeries Linear 1
+pattern Plain 1 1 { load 3 0 -600 0 }
+constraints Plain
+numberer Plain
+system BandGeneral
+test NormDispIncr 1e-10 30
+algorithm Newton
+integrator LoadControl 0.25
+analysis Static
+analyze 4
+loadConst -time 0.0
+pattern Plain 2 1 { load 3 1 0 0 }
+integrator DisplacementControl 3 1 0.002
+analyze 15

@@ -1,0 +1,26 @@
+# portal frame: gravity P-Delta columns, then a displacement-controlled push
+wipe
+model basic -ndm 2 -ndf 3
+node 1 0 0; node 2 6 0; node 3 0 4; node 4 6 4
+fix 1 1 1 1; fix 2 1 1 1
+geomTransf PDelta 1
+geomTransf Linear 2
+element elasticBeamColumn 1 1 3 0.09 25e6 6.75e-4 1
+element elasticBeamColumn 2 2 4 0.09 25e6 6.75e-4 1
+element elasticBeamColumn 3 3 4 0.12 25e6 1.6e-3 2
+timeSeries Linear 1
+pattern Plain 1 1 { load 3 0 -1500 0; load 4 0 -1500 0 }
+constraints Plain
+numberer Plain
+system BandGeneral
+test NormDispIncr 1e-12 25
+algorithm Newton
+integrator LoadControl 0.1
+analysis Static
+analyze 10
+loadConst -time 0.0
+pattern Plain 2 1 { load 3 1 0 0 }
+recorder Node -file disp.out -time -precision 16 -node 3 4 -dof 1 2 3 disp
+recorder Node -file reac.out -time -precision 16 -node 1 2 -dof 1 2 3 reaction
+integrator DisplacementControl 3 1 0.005
+analyze 10
