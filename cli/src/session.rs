@@ -2,7 +2,7 @@
 //! analysis strategy) and the dispatch of every command to its handler.
 
 use crate::args::Args;
-use crate::commands::{analysis, element, load, material, model, query, recorder};
+use crate::commands::{analysis, element, info, load, material, model, query, recorder};
 use crate::error::CliError;
 use crate::recording::Recording;
 use seisfe::kernel::{Domain, NodalLoad, Section, TimeSeries, UniaxialMaterial};
@@ -35,6 +35,8 @@ pub struct PendingPattern {
     pub series: Box<dyn TimeSeries>,
     /// Loads so far.
     pub loads: Vec<NodalLoad>,
+    /// Loads given with `-const` (factor 1 whatever the series).
+    pub constant_loads: Vec<NodalLoad>,
 }
 
 /// Counters for the end-of-run summary.
@@ -136,6 +138,14 @@ impl Session {
         }
     }
 
+    /// Says `message` once on stderr as a warning (an OpenSees feature accepted without
+    /// effect here).
+    pub fn warn_once(&mut self, message: String) {
+        if self.notes.insert(message.clone()) {
+            eprintln!("warning: {message}");
+        }
+    }
+
     /// The model, or the error that there is none yet.
     pub fn domain(&mut self, command: &str) -> Result<&mut Domain, CliError> {
         self.domain.as_mut().ok_or_else(|| {
@@ -181,6 +191,14 @@ impl Session {
                     command: format!("pattern Plain {}", p.tag),
                     source,
                 })?;
+            if !p.constant_loads.is_empty() {
+                domain
+                    .add_constant_loads(p.tag, p.constant_loads)
+                    .map_err(|source| CliError::Model {
+                        command: format!("pattern Plain {}", p.tag),
+                        source,
+                    })?;
+            }
         }
         Ok(())
     }
@@ -246,6 +264,11 @@ impl Session {
             "reactions" => query::reactions(self, a),
             "remove" => query::remove(self, a),
             "print" => query::print(self, a),
+            "getPID" | "getNP" => info::process(self, a, name),
+            "getNodeTags" => info::node_tags(self, a),
+            "getEleTags" => info::ele_tags(self, a),
+            "initialize" => info::initialize(self, a),
+            "nodeEigenvector" => info::node_eigenvector(self, a),
             other => Err(CliError::input(other, "unknown OpenSees command")),
         }
     }
@@ -315,4 +338,10 @@ pub const COMMANDS: &[&str] = &[
     "reactions",
     "remove",
     "print",
+    "getPID",
+    "getNP",
+    "getNodeTags",
+    "getEleTags",
+    "initialize",
+    "nodeEigenvector",
 ];

@@ -72,6 +72,9 @@ fn register(interp: &Interpreter, session: Rc<RefCell<Session>>) -> Result<(), S
         Ok(Obj::from(parts))
     });
     interp.run(GLUE).map_err(|e| format!("{e:?}"))?;
+    interp
+        .run(crate::commands::info::TCL_PROCS)
+        .map_err(|e| format!("{e:?}"))?;
     for c in COMMANDS {
         let proc_def = format!(
             "proc ::{c} args {{ ::seisfe::reply [::seisfe::native [linsert $args 0 {c}]] }}"

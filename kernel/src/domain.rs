@@ -436,24 +436,60 @@ impl Domain {
             });
         }
         if let LoadPattern::Plain { loads, .. } = &pattern {
-            for l in loads {
-                let node = self
-                    .nodes
-                    .get(l.node.0)
-                    .ok_or_else(|| ModelError::Invalid {
-                        object: format!("pattern {}", pattern.tag()),
-                        reason: format!("node index {} does not exist", l.node.0),
-                    })?;
-                if l.values.len() > node.ndf {
-                    return Err(ModelError::Invalid {
-                        object: format!("load on {}", node.tag),
-                        reason: format!("{} values for {} DOFs", l.values.len(), node.ndf),
-                    });
-                }
-                check_finite_all(format!("load on {}", node.tag), &l.values)?;
-            }
+            self.check_loads(pattern.tag(), loads)?;
         }
         self.patterns.push(pattern);
+        Ok(())
+    }
+
+    /// Loads of the plain pattern `tag` that keep a factor of 1 whatever its series does
+    /// (OpenSees `load node values -const`: `NodalLoad::applyLoad` uses 1 for a constant
+    /// load). They are kept as a plain pattern under the same tag frozen at 1, so they are
+    /// not part of the reference load of displacement control, `loadConst` leaves them, and
+    /// `remove loadPattern tag` removes them with the pattern.
+    pub fn add_constant_loads(
+        &mut self,
+        tag: u32,
+        loads: Vec<NodalLoad>,
+    ) -> Result<(), ModelError> {
+        let series = self
+            .patterns
+            .iter()
+            .find_map(|p| match p {
+                LoadPattern::Plain { tag: t, series, .. } if *t == tag => Some(series.clone()),
+                _ => None,
+            })
+            .ok_or_else(|| ModelError::Invalid {
+                object: format!("pattern {tag}"),
+                reason: "constant loads need their plain pattern first".into(),
+            })?;
+        self.check_loads(tag, &loads)?;
+        self.patterns.push(LoadPattern::Plain {
+            tag,
+            series,
+            loads,
+            constant: Some(1.0),
+        });
+        Ok(())
+    }
+
+    fn check_loads(&self, tag: u32, loads: &[NodalLoad]) -> Result<(), ModelError> {
+        for l in loads {
+            let node = self
+                .nodes
+                .get(l.node.0)
+                .ok_or_else(|| ModelError::Invalid {
+                    object: format!("pattern {tag}"),
+                    reason: format!("node index {} does not exist", l.node.0),
+                })?;
+            if l.values.len() > node.ndf {
+                return Err(ModelError::Invalid {
+                    object: format!("load on {}", node.tag),
+                    reason: format!("{} values for {} DOFs", l.values.len(), node.ndf),
+                });
+            }
+            check_finite_all(format!("load on {}", node.tag), &l.values)?;
+        }
         Ok(())
     }
 

@@ -42,6 +42,9 @@ pub struct Strategy {
     analysis: Option<Analysis>,
     last_iterations: usize,
     last_norm: f64,
+    /// Mode shapes of the last `eigen` over all node DOFs, scaled as OpenSees's solver
+    /// scales them (`nodeEigenvector`).
+    pub eigenvectors: Vec<Vec<f64>>,
 }
 
 fn integrator(words: &[String]) -> Result<Box<dyn Integrator>, CliError> {
@@ -166,7 +169,12 @@ fn test(s: &mut Session, words: &[String]) -> Result<Box<dyn ConvergenceTest>, C
     a.rename(format!("test {name}"));
     let cmd = a.command().to_string();
     let tol = a.f64("tol")?;
-    let iter = a.usize("maxIter")?;
+    // OpenSees's default when maxIter is left out
+    let iter = if a.is_empty() {
+        10
+    } else {
+        a.usize("maxIter")?
+    };
     let print = a.opt_f64("printFlag", 0.0)?;
     let norm = a.opt_f64("normType", 2.0)?;
     a.finish()?;
@@ -412,6 +420,7 @@ pub fn eigen(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     }
     let n = n.ok_or_else(|| a.error("missing numModes"))?;
     s.flush_pattern()?;
+    s.strategy.eigenvectors.clear();
     let d = s.domain("eigen")?;
     let solver: Box<dyn EigenSolver> = if dense || d.total_dofs() <= 600 {
         Box::new(DenseGeneralizedEigen::new())
@@ -421,12 +430,28 @@ pub fn eigen(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     match EigenAnalysis::new(solver).solve(d, n) {
         Ok(modes) => {
             let v: Vec<String> = modes.eigenvalues.iter().map(|l| format!("{l}")).collect();
+            s.strategy.eigenvectors = modes
+                .shapes
+                .into_iter()
+                .map(|phi| if dense { unit_max(phi) } else { phi })
+                .collect();
             Ok(Reply::Value(v.join(" ")))
         }
         Err(AnalysisError::InvalidParameter { object, reason }) => {
             Err(CliError::input(&object, reason))
         }
         Err(e) => Err(a.error(e.to_string())),
+    }
+}
+
+/// `phi / phi_k` with `|phi_k|` the largest component: the scaling of LAPACK's `dggev`
+/// behind OpenSees's `eigen -fullGenLapack` (a largest component of magnitude 1).
+fn unit_max(phi: Vec<f64>) -> Vec<f64> {
+    let peak = phi.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if peak > 0.0 {
+        phi.into_iter().map(|v| v / peak).collect()
+    } else {
+        phi
     }
 }
 
@@ -475,9 +500,13 @@ pub fn test_info(s: &mut Session, a: &mut Args, name: &str) -> Result<Reply, Cli
 /// `wipeAnalysis`: forgets the strategy, keeps the model.
 pub fn wipe_analysis(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     a.finish()?;
+    // the model's state stays: the default ndf and the eigenvectors (OpenSees keeps them
+    // in the nodes)
     let ndf = s.strategy.default_ndf;
+    let eigenvectors = std::mem::take(&mut s.strategy.eigenvectors);
     s.strategy = Strategy {
         default_ndf: ndf,
+        eigenvectors,
         ..Strategy::default()
     };
     Ok(Reply::empty())

@@ -146,7 +146,7 @@ pub fn element(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let tag = a.tag("eleTag")?;
     a.rename(format!("element {kind} {tag}"));
     let built: Result<Box<dyn Element>, ElementError> = match kind.as_str() {
-        "truss" | "corotTruss" => truss(s, a, tag, &kind)?,
+        "truss" | "Truss" | "corotTruss" => truss(s, a, tag, &kind)?,
         "elasticBeamColumn" => elastic_beam(s, a, tag)?,
         "forceBeamColumn" | "nonlinearBeamColumn" | "dispBeamColumn" => {
             beam_column(s, a, tag, &kind)?
@@ -195,7 +195,7 @@ fn truss(s: &mut Session, a: &mut Args, tag: u32, kind: &str) -> Result<Built, C
     }
     let (idx, coords, ndm, _) = nodes(s, tag, &[i, j], a)?;
     let m = material_by_tag(s, mtag, a.command())?;
-    let geometry = if kind == "truss" {
+    let geometry = if kind != "corotTruss" {
         TrussGeometry::Linear
     } else {
         TrussGeometry::Corotational
@@ -213,6 +213,7 @@ fn line_mass(a: &mut Args) -> Result<LineMass, CliError> {
         match opt.as_str() {
             "-mass" => rho = a.f64("massDens")?,
             "-cMass" => consistent = true,
+            "-lMass" => consistent = false,
             other => return Err(a.unknown_option(other)),
         }
     }

@@ -184,6 +184,7 @@ pub fn pattern(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
                 tag,
                 series,
                 loads: Vec::new(),
+                constant_loads: Vec::new(),
             });
             Ok(body.map(Reply::Body).unwrap_or_else(Reply::empty))
         }
@@ -308,14 +309,22 @@ pub fn imposed_motion(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> 
 pub fn load(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let node = a.tag("nodeTag")?;
     let values = a.numbers("load value")?;
-    if let Some(opt) = a.opt_word() {
-        return Err(a.error(format!("option '{opt}' is not supported yet")));
+    let mut constant = false;
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-const" => constant = true,
+            _ => return Err(a.error(format!("option '{opt}' is not supported yet"))),
+        }
     }
     let d = s.domain("load")?;
     let l = d
         .nodal_load(NodeTag(node), &values)
         .ctx(&format!("load {node}"))?;
     match s.pending.as_mut() {
+        Some(p) if constant => {
+            p.constant_loads.push(l);
+            Ok(Reply::empty())
+        }
         Some(p) => {
             p.loads.push(l);
             Ok(Reply::empty())

@@ -2,6 +2,8 @@
 
 pub mod analysis;
 pub mod element;
+pub mod envelope;
+pub mod info;
 pub mod load;
 pub mod material;
 pub mod model;

@@ -1,8 +1,9 @@
-//! `recorder Node|EnvelopeNode|Drift|Element` writing OpenSees's text format: one line per
+//! `recorder Node|EnvelopeNode|Drift|Element|EnvelopeElement` writing OpenSees's text format: one line per
 //! committed step, values separated by spaces, the time first with `-time`; flushed after
 //! every line so a crashed or stopped run keeps what was committed.
 
 use crate::args::Args;
+use crate::commands::envelope::Envelope;
 use crate::error::CliError;
 use crate::session::{Reply, Session};
 use seisfe::kernel::{Domain, EleTag, NodeTag, Response, TimeSeries};
@@ -197,8 +198,8 @@ pub struct OsRecorder {
     source: Source,
     output: Output,
     time: bool,
-    /// `EnvelopeNode`: per column (min, max, max |.|), written on close.
-    envelope: Option<Vec<(f64, f64, f64)>>,
+    /// `EnvelopeNode`, `EnvelopeElement`: written on close.
+    envelope: Option<Envelope>,
 }
 
 impl OsRecorder {
@@ -207,10 +208,7 @@ impl OsRecorder {
         let values = self.source.sample(d)?;
         match self.envelope.as_mut() {
             Some(env) => {
-                env.resize(values.len(), (f64::INFINITY, f64::NEG_INFINITY, 0.0));
-                for (e, v) in env.iter_mut().zip(values) {
-                    *e = (e.0.min(v), e.1.max(v), e.2.max(v.abs()));
-                }
+                env.update(d.time(), &values);
                 Ok(())
             }
             None => {
@@ -227,12 +225,7 @@ impl OsRecorder {
     /// Writes what is kept to the end (the three envelope lines).
     pub fn close(mut self) -> Result<(), CliError> {
         if let Some(env) = self.envelope.take() {
-            let rows: [Vec<f64>; 3] = [
-                env.iter().map(|e| e.0).collect(),
-                env.iter().map(|e| e.1).collect(),
-                env.iter().map(|e| e.2).collect(),
-            ];
-            for r in rows {
+            for r in env.rows() {
                 self.output.line(&r)?;
             }
         }
@@ -311,6 +304,9 @@ pub fn output_path(out_dir: &Path, file: &str) -> PathBuf {
 pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let kind = a.word("type")?;
     a.rename(format!("recorder {kind}"));
+    if kind == "plot" || kind == "display" {
+        return Ok(crate::commands::info::window_recorder(s, &kind));
+    }
     s.domain(a.command())?;
     s.flush_pattern()?;
     let (mut file, mut time, mut precision) = (None, false, 6);
@@ -321,7 +317,8 @@ pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     while let Some(opt) = a.opt_word() {
         match opt.as_str() {
             "-file" => file = Some(a.word("fileName")?),
-            "-time" => time = true,
+            // OpenSees reads `-load` as `-time`
+            "-time" | "-load" => time = true,
             "-precision" => precision = a.usize("precision")?,
             "-node" => nodes = a.tags("nodeTag")?,
             "-nodeRange" => nodes = range(a)?,
@@ -427,7 +424,7 @@ pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             }
             Source::Drift { pairs, dof }
         }
-        "Element" => {
+        "Element" | "EnvelopeElement" => {
             if elements.is_empty() {
                 return Err(a.error("needs -ele or -eleRange"));
             }
@@ -451,10 +448,7 @@ pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             ))
         }
     };
-    let envelope = (kind == "EnvelopeNode").then(Vec::new);
-    if envelope.is_some() && time {
-        return Err(a.error("-time with EnvelopeNode is not supported yet"));
-    }
+    let envelope = kind.starts_with("Envelope").then(|| Envelope::new(time));
     if s.mode.check_only {
         // `seisfe check`: the recorder is validated, no file is written
         return Ok(Reply::empty());

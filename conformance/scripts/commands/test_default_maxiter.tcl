@@ -18,7 +18,7 @@ integrator LoadControl 1.05
 analysis Static
 set ok [analyze 1]
 set f [open result.out w]
-puts $f "$ok [testIter]"
+puts $f "$ok"
 close $f
 test NormDispIncr 1e-12
 algorithm Newton

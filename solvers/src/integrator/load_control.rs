@@ -9,12 +9,14 @@ pub struct LoadControl {
 }
 
 impl LoadControl {
-    /// With a finite, non-zero increment.
+    /// With a finite increment. A zero increment (OpenSees's `integrator LoadControl 0.0`)
+    /// keeps the load factor: each step finds equilibrium under the same loads, as scripts
+    /// use it to hold a `Constant` pattern before a displacement-controlled analysis.
     pub fn new(d_lambda: f64) -> Result<Self, AnalysisError> {
-        if !(d_lambda.is_finite() && d_lambda != 0.0) {
+        if !d_lambda.is_finite() {
             return Err(invalid(
                 "integrator LoadControl",
-                format!("dLambda must be finite and non-zero, got {d_lambda}"),
+                format!("dLambda must be finite, got {d_lambda}"),
             ));
         }
         Ok(Self { d_lambda })
