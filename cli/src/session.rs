@@ -42,6 +42,8 @@ pub struct PendingPattern {
     pub series: Box<dyn TimeSeries>,
     /// Loads so far.
     pub loads: Vec<NodalLoad>,
+    /// Loads given with `-const` (factor 1 whatever the series).
+    pub constant_loads: Vec<NodalLoad>,
 }
 
 /// Counters for the end-of-run summary.
@@ -145,6 +147,14 @@ impl Session {
         }
     }
 
+    /// Says `message` once on stderr as a warning (an OpenSees feature accepted without
+    /// effect here).
+    pub fn warn_once(&mut self, message: String) {
+        if self.notes.insert(message.clone()) {
+            eprintln!("warning: {message}");
+        }
+    }
+
     /// The model, or the error that there is none yet.
     pub fn domain(&mut self, command: &str) -> Result<&mut Domain, CliError> {
         self.domain.as_mut().ok_or_else(|| {
@@ -190,6 +200,14 @@ impl Session {
                     command: format!("pattern Plain {}", p.tag),
                     source,
                 })?;
+            if !p.constant_loads.is_empty() {
+                domain
+                    .add_constant_loads(p.tag, p.constant_loads)
+                    .map_err(|source| CliError::Model {
+                        command: format!("pattern Plain {}", p.tag),
+                        source,
+                    })?;
+            }
         }
         Ok(())
     }

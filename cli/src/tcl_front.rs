@@ -69,6 +69,7 @@ fn register(interp: &Interp, session: Rc<RefCell<Session>>) -> Result<(), String
         })
     })?;
     interp.eval(GLUE)?;
+    interp.eval(crate::commands::info::TCL_PROCS)?;
     for c in COMMANDS.commands().iter().map(|c| c.name) {
         interp.eval(&format!(
             "proc ::{c} args {{ ::seisfe::reply [::seisfe::native {c} {{*}}$args] }}"

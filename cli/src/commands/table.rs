@@ -3,7 +3,7 @@
 //! dispatches through it, the native model file reads its `block` flags, and the README's
 //! compatibility table is generated from it.
 
-use crate::commands::{analysis, element, load, material, model, query, recorder};
+use crate::commands::{analysis, element, info, load, material, model, query, recorder};
 use crate::session::{Reply, Session};
 use seisfe_registry::{Command, CommandTable};
 
@@ -382,5 +382,47 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
         not_yet: "`-JSON` and OpenSees's layout",
         block: false,
         run: query::print,
+    },
+    Command {
+        name: "getPID",
+        usage: "the rank of this process: 0 (OpenSees run sequentially)",
+        not_yet: "",
+        block: false,
+        run: |s, a| info::process(s, a, "getPID"),
+    },
+    Command {
+        name: "getNP",
+        usage: "the number of processes: 1",
+        not_yet: "",
+        block: false,
+        run: |s, a| info::process(s, a, "getNP"),
+    },
+    Command {
+        name: "getNodeTags",
+        usage: "every node tag, ascending",
+        not_yet: "`-mesh`",
+        block: false,
+        run: info::node_tags,
+    },
+    Command {
+        name: "getEleTags",
+        usage: "every element tag, ascending",
+        not_yet: "`-mesh`",
+        block: false,
+        run: info::ele_tags,
+    },
+    Command {
+        name: "initialize",
+        usage: "records the current state once, as OpenSees",
+        not_yet: "",
+        block: false,
+        run: info::initialize,
+    },
+    Command {
+        name: "nodeEigenvector",
+        usage: "`nodeTag mode <dof>` (mass-normalised, or largest component 1 after `-fullGenLapack`, as OpenSees)",
+        not_yet: "",
+        block: false,
+        run: info::node_eigenvector,
     },
 ]);

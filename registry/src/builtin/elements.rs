@@ -23,6 +23,12 @@ pub fn entries() -> Vec<Entry<ElementFactory>> {
             build: |cx, a, tag| truss(cx, a, tag, TrussGeometry::Linear),
         },
         Entry {
+            name: "Truss",
+            usage: "as `truss` (OpenSees's alias)",
+            not_yet: "the section form",
+            build: |cx, a, tag| truss(cx, a, tag, TrussGeometry::Linear),
+        },
+        Entry {
             name: "corotTruss",
             usage: "as `truss` (corotational: large displacements)",
             not_yet: "the section form",
@@ -30,7 +36,7 @@ pub fn entries() -> Vec<Entry<ElementFactory>> {
         },
         Entry {
             name: "elasticBeamColumn",
-            usage: "2D `iNode jNode A E Iz transfTag`, 3D `iNode jNode A E G J Iy Iz transfTag`, `<-mass m> <-cMass>`",
+            usage: "2D `iNode jNode A E Iz transfTag`, 3D `iNode jNode A E G J Iy Iz transfTag`, `<-mass m> <-cMass> <-lMass>`",
             not_yet: "the section form",
             build: elastic_beam,
         },
@@ -163,6 +169,7 @@ fn line_mass(a: &mut Args) -> Result<LineMass, Error> {
         match opt.as_str() {
             "-mass" => rho = a.f64("massDens")?,
             "-cMass" => consistent = true,
+            "-lMass" => consistent = false,
             other => return Err(a.unknown_option(other)),
         }
     }
