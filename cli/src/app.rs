@@ -56,11 +56,6 @@ enum Command {
         #[command(subcommand)]
         command: MotionsCommand,
     },
-    /// The dissertation's validation registry.
-    Validate {
-        #[command(subcommand)]
-        command: ValidateCommand,
-    },
 }
 
 #[derive(Subcommand)]
@@ -69,23 +64,6 @@ enum MotionsCommand {
     Info {
         /// The record (PEER AT2 or another format seisfe reads).
         file: PathBuf,
-    },
-}
-
-#[derive(Subcommand)]
-enum ValidateCommand {
-    /// Lists the entries.
-    List,
-    /// Runs entries (or `all`), writing ID.json and ID.svg to DIR.
-    Run {
-        /// Entry ids or `all`.
-        ids: Vec<String>,
-        /// Output folder.
-        #[arg(long, default_value = "validation-out")]
-        out: PathBuf,
-        /// Shorter runs.
-        #[arg(long)]
-        quick: bool,
     },
 }
 
@@ -171,61 +149,6 @@ fn run(
     ExitCode::from(code)
 }
 
-fn validate(command: ValidateCommand) -> ExitCode {
-    use seisfe_validation::{registry, run_entry, RunOptions};
-    let entries = registry();
-    match command {
-        ValidateCommand::List => {
-            for e in &entries {
-                println!("{:<10} {:<10} {}", e.id, e.status.as_str(), e.title);
-            }
-            ExitCode::SUCCESS
-        }
-        ValidateCommand::Run { ids, out, quick } => {
-            if ids.is_empty() {
-                eprintln!("error: give entry ids or 'all' (see 'seisfe validate list')");
-                return ExitCode::from(2);
-            }
-            let mut selected = Vec::new();
-            for id in &ids {
-                if id == "all" {
-                    selected = entries.iter().collect();
-                    break;
-                }
-                match entries.iter().find(|e| e.id == id) {
-                    Some(e) => selected.push(e),
-                    None => {
-                        eprintln!("error: unknown entry '{id}' (see 'seisfe validate list')");
-                        return ExitCode::from(2);
-                    }
-                }
-            }
-            let opts = RunOptions { quick };
-            let mut failed = false;
-            for e in selected {
-                match run_entry(e, &opts, &out) {
-                    Ok(r) => {
-                        let bad = r.checks.iter().filter(|c| !c.pass).count();
-                        println!(
-                            "{:<10} {} checks, {} failed, {:.1} s",
-                            r.id,
-                            r.checks.len(),
-                            bad,
-                            r.seconds
-                        );
-                        failed |= bad > 0;
-                    }
-                    Err(err) => {
-                        eprintln!("{:<10} could not run: {err}", e.id);
-                        failed = true;
-                    }
-                }
-            }
-            ExitCode::from(u8::from(failed))
-        }
-    }
-}
-
 /// Runs the `seisfe` command line (arguments from the process) with `registry`: what
 /// `seisfe`'s own `main` does with [`Registry::builtin`], and what a downstream binary does
 /// with a registry holding its own components as well.
@@ -270,6 +193,5 @@ pub fn main_with(registry: Registry) -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Command::Validate { command } => validate(command),
     }
 }

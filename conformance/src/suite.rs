@@ -87,6 +87,7 @@ fn run_seisfe(dir: &Path, script: &str) -> SeisfeEnd {
         check_only: false,
         progress: false,
         record: false,
+        registry: std::sync::Arc::new(seisfe_cli::Registry::builtin()),
     };
     let end = match run_script(&dir.join(script), mode) {
         Err(e) => SeisfeEnd::Error(e),

@@ -57,7 +57,9 @@ fn integrator(words: &[String]) -> Result<Box<dyn Integrator>, CliError> {
         "HHT" => {
             let alpha = a.f64("alpha")?;
             if a.next_is_number() {
-                let (g, b) = (a.f64("gamma")?, a.f64("beta")?);
+                // OpenSees's OPS_HHT passes the two numbers to HHT(alpha, beta, gamma): the
+                // first is beta, whatever its usage message (`<$gamma $beta>`) says
+                let (b, g) = (a.f64("beta")?, a.f64("gamma")?);
                 Box::new(GeneralizedAlpha::with_newmark(1.0, alpha, g, b).ctx(&cmd)?)
             } else {
                 Box::new(Hht::new(alpha).ctx(&cmd)?)
@@ -66,7 +68,8 @@ fn integrator(words: &[String]) -> Result<Box<dyn Integrator>, CliError> {
         "GeneralizedAlpha" => {
             let (am, af) = (a.f64("alphaM")?, a.f64("alphaF")?);
             if a.next_is_number() {
-                let (g, b) = (a.f64("gamma")?, a.f64("beta")?);
+                // as HHT: OpenSees reads the first optional number as beta, the second as gamma
+                let (b, g) = (a.f64("beta")?, a.f64("gamma")?);
                 Box::new(GeneralizedAlpha::with_newmark(am, af, g, b).ctx(&cmd)?)
             } else {
                 Box::new(GeneralizedAlpha::new(am, af).ctx(&cmd)?)

@@ -242,7 +242,7 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "integrator",
-        usage: "`Newmark gamma beta`, `HHT alpha <gamma beta>`, `GeneralizedAlpha alphaM alphaF <gamma beta>` (both iterate at t+alpha dt and commit the elements at t+dt, as OpenSees; GeneralizedAlpha's corrections carry the inertia of a_{n+1}, as OpenSees's `GeneralizedAlpha::update`), `AlphaOS alpha`, `CentralDifference`, `LoadControl dLambda <numIter minLambda maxLambda>` (0 holds the load; the increment adapts by numIter over the last step's iterations, as OpenSees), `DisplacementControl node dof incr <numIter dUmin dUmax>` (same adaptive rule)",
+        usage: "`Newmark gamma beta`, `HHT alpha <beta gamma>`, `GeneralizedAlpha alphaM alphaF <beta gamma>` (the optional pair read as OpenSees reads it, beta first, although its usage message says `<$gamma $beta>`; both iterate at t+alpha dt and commit the elements at t+dt, as OpenSees; GeneralizedAlpha's corrections carry the inertia of a_{n+1}, as OpenSees's `GeneralizedAlpha::update`), `AlphaOS alpha`, `CentralDifference`, `LoadControl dLambda <numIter minLambda maxLambda>` (0 holds the load; the increment adapts by numIter over the last step's iterations, as OpenSees), `DisplacementControl node dof incr <numIter dUmin dUmax>` (same adaptive rule)",
         not_yet: "`ArcLength`, other integrators",
         block: false,
         run: |s, a| analysis::strategy_command(s, a, "integrator"),

@@ -313,7 +313,12 @@ fn beam_column(
 
 /// Materials, their 1-based directions, the orientation of a spring element and whether
 /// the domain's Rayleigh damping acts on it (`-doRayleigh`).
-type Springs = (Vec<Box<dyn UniaxialMaterial>>, Vec<usize>, Orientation, bool);
+type Springs = (
+    Vec<Box<dyn UniaxialMaterial>>,
+    Vec<usize>,
+    Orientation,
+    bool,
+);
 
 /// `-doRayleigh <flag>` of the zero-length family: the flag alone means 1 (OpenSees
 /// `OPS_ZeroLength`); without the option the element takes no Rayleigh damping.

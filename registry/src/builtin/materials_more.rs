@@ -85,7 +85,9 @@ pub(crate) fn init_strain(cx: &mut dyn BuildContext, a: &mut Args) -> Material {
     let other = a.tag("otherTag")?;
     let eps0 = a.f64("initStrain")?;
     let inner = cx.material(other, a.command())?;
-    Ok(Box::new(InitStrainMaterial::new(inner, eps0).ctx(a.command())?))
+    Ok(Box::new(
+        InitStrainMaterial::new(inner, eps0).ctx(a.command())?,
+    ))
 }
 
 /// `MultiLinear e1 s1 e2 s2 ...` (at least two points).

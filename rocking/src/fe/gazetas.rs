@@ -136,17 +136,19 @@ pub(crate) fn add_support(d: &mut Domain, soil: &HalfSpace, b: f64, l: f64) -> R
         mats.push(Box::new(Viscous::new(c, 1.0)?));
     }
     add_element(d, SUPPORT, &[GROUND, SLAB], |n, x| {
-        Ok(Box::new(ZeroLength::new(
-            n,
-            x,
-            2,
-            3,
-            mats,
-            &[1, 2, 3, 1, 2, 3],
-            Orientation::default(),
-        )?
-        // a domain's Rayleigh damping acts on the footing (OpenSees: `-doRayleigh 1`)
-        .with_rayleigh(true)))
+        Ok(Box::new(
+            ZeroLength::new(
+                n,
+                x,
+                2,
+                3,
+                mats,
+                &[1, 2, 3, 1, 2, 3],
+                Orientation::default(),
+            )?
+            // a domain's Rayleigh damping acts on the footing (OpenSees: `-doRayleigh 1`)
+            .with_rayleigh(true),
+        ))
     })
 }
 

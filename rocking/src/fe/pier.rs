@@ -171,17 +171,19 @@ impl RockingPier {
         let spring: Box<dyn UniaxialMaterial> = Box::new(ElasticBilin::rigid_plastic(my, 1e-5)?);
         let damper: Box<dyn UniaxialMaterial> = Box::new(Viscous::new(c, 1.0)?);
         add_element(d, INTERFACE, &[GROUND, BASE], |n, x| {
-            Ok(Box::new(ZeroLength::new(
-                n,
-                x,
-                2,
-                3,
-                vec![spring, damper],
-                &[3, 3],
-                Orientation::default(),
-            )?
-            // the pier's Rayleigh damping acts on the spring (OpenSees: `-doRayleigh 1`)
-            .with_rayleigh(true)))
+            Ok(Box::new(
+                ZeroLength::new(
+                    n,
+                    x,
+                    2,
+                    3,
+                    vec![spring, damper],
+                    &[3, 3],
+                    Orientation::default(),
+                )?
+                // the pier's Rayleigh damping acts on the spring (OpenSees: `-doRayleigh 1`)
+                .with_rayleigh(true),
+            ))
         })
     }
 

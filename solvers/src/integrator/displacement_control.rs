@@ -103,7 +103,8 @@ impl Integrator for DisplacementControl {
         st.a.iter_mut().for_each(|x| *x = 0.0);
         st.time = st.time_c;
         st.eval_at_trial();
-        self.du = (self.du * (self.num_iter / self.last_iterations)).clamp(self.du_min, self.du_max);
+        self.du =
+            (self.du * (self.num_iter / self.last_iterations)).clamp(self.du_min, self.du_max);
         self.iterations = 0;
         self.first = true;
         Ok(())
