@@ -163,7 +163,10 @@ fn rc_fibers() -> Vec<Fiber> {
 }
 
 /// Central-difference check of each tangent column; a column whose one-sided differences
-/// disagree (a fiber crossing a kink within h) may match either side.
+/// disagree (a fiber crossing a kink within h) may match either side. A one-sided
+/// difference is only first-order accurate (error about `h/2` times the curvature of the
+/// fibers' stress-strain curves, ~1e-6 relative here), so it is held to 20 times the
+/// central tolerance.
 fn check_fd(s: &mut dyn Section, d: &[f64], scale: &[f64]) -> Result<(), String> {
     let n = d.len();
     s.set_trial(d).unwrap();
@@ -185,7 +188,8 @@ fn check_fd(s: &mut dyn Section, d: &[f64], scale: &[f64]) -> Result<(), String>
             let c = (rp[i] - rm[i]) / (2.0 * h);
             let (l, r) = ((r0[i] - rm[i]) / h, (rp[i] - r0[i]) / h);
             let ok = |x: f64| (x - k[(i, j)]).abs() <= tol;
-            if !(ok(c) || ((l - r).abs() > tol && (ok(l) || ok(r)))) {
+            let ok_one_sided = |x: f64| (x - k[(i, j)]).abs() <= 20.0 * tol;
+            if !(ok(c) || ((l - r).abs() > tol && (ok_one_sided(l) || ok_one_sided(r)))) {
                 return Err(format!(
                     "k[{i}][{j}] = {} vs FD {c} (left {l}, right {r}) at {d:?}",
                     k[(i, j)]
