@@ -1,3 +1,4 @@
+use super::adaptive::AdaptiveIncrement;
 use super::invalid;
 use seisfe_kernel::{
     AnalysisError, Integrator, NodeTag, StepState, SystemOps, TangentCoefficients,
@@ -18,12 +19,7 @@ use seisfe_kernel::{
 pub struct DisplacementControl {
     node: NodeTag,
     dof: usize,
-    du: f64,
-    num_iter: f64,
-    du_min: f64,
-    du_max: f64,
-    last_iterations: f64,
-    iterations: usize,
+    increment: AdaptiveIncrement,
     first: bool,
     p_ref: Vec<f64>,
     du_p: Vec<f64>,
@@ -45,28 +41,16 @@ impl DisplacementControl {
         du_min: f64,
         du_max: f64,
     ) -> Result<Self, AnalysisError> {
-        if ![du, du_min, du_max].iter().all(|x| x.is_finite()) {
-            return Err(invalid(
-                "integrator DisplacementControl",
-                format!("dU, dUmin and dUmax must be finite, got {du}, {du_min}, {du_max}"),
-            ));
-        }
-        if du_min > du_max {
-            return Err(invalid(
-                "integrator DisplacementControl",
-                format!("dUmin {du_min} exceeds dUmax {du_max}"),
-            ));
-        }
-        let num_iter = num_iter.max(1) as f64;
         Ok(Self {
             node,
             dof,
-            du,
-            num_iter,
-            du_min,
-            du_max,
-            last_iterations: num_iter,
-            iterations: 0,
+            // OpenSees's predictor is folded into the first correction: not counted
+            increment: AdaptiveIncrement::new(
+                "integrator DisplacementControl",
+                [du, du_min, du_max],
+                num_iter,
+                1,
+            )?,
             first: true,
             p_ref: Vec::new(),
             du_p: Vec::new(),
@@ -75,13 +59,7 @@ impl DisplacementControl {
 
     /// Changes the increment (e.g. for the next leg of a cyclic protocol).
     pub fn set_increment(&mut self, du: f64) {
-        self.du = du;
-        self.last_iterations = self.num_iter;
-    }
-
-    /// The increment of the current (or next) step.
-    pub fn increment(&self) -> f64 {
-        self.du
+        self.increment.set(du);
     }
 }
 
@@ -103,9 +81,7 @@ impl Integrator for DisplacementControl {
         st.a.iter_mut().for_each(|x| *x = 0.0);
         st.time = st.time_c;
         st.eval_at_trial();
-        self.du =
-            (self.du * (self.num_iter / self.last_iterations)).clamp(self.du_min, self.du_max);
-        self.iterations = 0;
+        self.increment.start_step();
         self.first = true;
         Ok(())
     }
@@ -131,7 +107,11 @@ impl Integrator for DisplacementControl {
         self.du_p.copy_from_slice(&self.p_ref);
         ops.solve(&mut self.du_p)?;
         // st.dt is the fraction of the increment (1 unless the step was subdivided)
-        let target = if self.first { self.du * st.dt } else { 0.0 };
+        let target = if self.first {
+            self.increment.current() * st.dt
+        } else {
+            0.0
+        };
         self.first = false;
         let denom = self.du_p[eq];
         if denom == 0.0 || !denom.is_finite() {
@@ -151,8 +131,7 @@ impl Integrator for DisplacementControl {
         }
         st.time += d_lambda;
         st.eval_at_trial();
-        self.iterations += 1;
-        self.last_iterations = self.iterations.saturating_sub(1).max(1) as f64;
+        self.increment.count_correction();
         Ok(())
     }
 }

@@ -1,5 +1,6 @@
 //! Time and load stepping schemes (OpenSees names and parameter conventions).
 
+mod adaptive;
 mod alpha_os;
 mod central_difference;
 mod displacement_control;
