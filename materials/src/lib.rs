@@ -24,7 +24,11 @@ pub use section::{
     wall_shear_spring, ElasticSection2d, ElasticSection3d, Fiber, FiberMaterial, FiberSection2d,
     FiberSection3d, Layer, Patch, SectionAggregator,
 };
-pub use uniaxial::{bracketed_newton, BoucWen};
+pub use uniaxial::{bracketed_newton, BoucWen, Committed};
+pub use uniaxial::{
+    Buckling, DamageLaw, Pinching4, Pinching4Damage, Pinching4Side, ReinforcingSteel,
+    ReinforcingSteelOptions,
+};
 pub use uniaxial::{
     Concrete01, Concrete02, Concrete04, Elastic, ElasticBilin, ElasticMultiLinear, ElasticPP,
     ElasticPPGap, Fatigue, Hysteretic, IMKBilin, ImkParameters, InitStrainMaterial, MinMax,

@@ -263,3 +263,138 @@ fn imk_bilin_matches_opensees() {
     check("imkbilin_asym", m.clone());
     check("imkbilin_nozero", m);
 }
+
+/// `Pinching4Side` from OpenSees's `f1 d1 f2 d2 f3 d3 f4 d4` and `rDisp rForce uForce`.
+fn pinching_side(v: [f64; 8], r: [f64; 3]) -> Pinching4Side {
+    Pinching4Side {
+        points: [(v[1], v[0]), (v[3], v[2]), (v[5], v[4]), (v[7], v[6])],
+        r_disp: r[0],
+        r_force: r[1],
+        u_force: r[2],
+    }
+}
+
+/// Damage laws `[K, D, F]` from OpenSees's 15 numbers `gK1 .. gFLim`.
+fn pinching_laws(v: [f64; 15]) -> [DamageLaw; 3] {
+    let law = |k: usize| DamageLaw {
+        g: [v[k], v[k + 1], v[k + 2], v[k + 3]],
+        limit: v[k + 4],
+    };
+    [law(0), law(5), law(10)]
+}
+
+#[test]
+fn pinching4_matches_opensees() {
+    let pos = pinching_side(
+        [250.0, 0.002, 400.0, 0.008, 450.0, 0.02, 100.0, 0.04],
+        [0.5, 0.25, 0.05],
+    );
+    let neg = pinching_side(
+        [-200.0, -0.0015, -350.0, -0.007, -400.0, -0.025, -80.0, -0.045],
+        [0.4, 0.2, 0.1],
+    );
+    let laws = pinching_laws([
+        1.0, 0.2, 0.3, 0.2, 0.9, 0.5, 0.5, 2.0, 2.0, 0.5, 1.0, 0.0, 1.0, 1.0, 0.9,
+    ]);
+    for (case, damage) in [
+        ("pinching4_energy", Pinching4Damage::Energy),
+        ("pinching4_cycle", Pinching4Damage::Cycle),
+    ] {
+        check(case, Pinching4::new(pos, neg, laws, 10.0, damage).unwrap());
+    }
+    let sym = pinching_side(
+        [250.0, 0.002, 400.0, 0.008, 450.0, 0.02, 420.0, 0.04],
+        [0.3, 0.2, 0.3],
+    );
+    let none = [DamageLaw::NONE; 3];
+    check(
+        "pinching4_sym",
+        Pinching4::symmetric(sym, none, 10.0, Pinching4Damage::Energy).unwrap(),
+    );
+    let sym = pinching_side(
+        [100.0, 0.004, 160.0, 0.01, 180.0, 0.03, 60.0, 0.05],
+        [0.8, 0.1, 0.0],
+    );
+    let laws = pinching_laws([
+        0.6, 0.3, 1.0, 1.0, 0.8, 0.3, 0.2, 1.5, 1.5, 0.6, 0.4, 0.2, 1.0, 1.0, 0.7,
+    ]);
+    check(
+        "pinching4_sym_cycle",
+        Pinching4::symmetric(sym, laws, 5.0, Pinching4Damage::Cycle).unwrap(),
+    );
+}
+
+fn reinforcing(o: ReinforcingSteelOptions) -> ReinforcingSteel {
+    ReinforcingSteel::with_options(60.0, 90.0, 29000.0, 1000.0, 0.008, 0.12, o).unwrap()
+}
+
+#[test]
+fn reinforcing_steel_matches_opensees() {
+    let d = ReinforcingSteelOptions::default();
+    check("reinforcing", reinforcing(d));
+    let gomes = Buckling::Gomes {
+        slenderness: 6.0,
+        reduction: 0.4,
+        gamma: 0.5,
+    };
+    check(
+        "reinforcing_gabuck",
+        reinforcing(ReinforcingSteelOptions {
+            buckling: gomes,
+            ..d
+        }),
+    );
+    let dhakal = Buckling::Dhakal {
+        slenderness: 8.0,
+        alpha: 0.9,
+    };
+    check(
+        "reinforcing_dmbuck",
+        reinforcing(ReinforcingSteelOptions {
+            buckling: dhakal,
+            ..d
+        }),
+    );
+    check(
+        "reinforcing_fatigue",
+        reinforcing(ReinforcingSteelOptions {
+            fatigue: [0.26, 0.506, 0.389],
+            ..d
+        }),
+    );
+    check(
+        "reinforcing_iso_mp",
+        reinforcing(ReinforcingSteelOptions {
+            mp_curve: [0.3, 20.0, 3.0],
+            iso_hard: [4.3, 0.01],
+            ..d
+        }),
+    );
+}
+
+#[test]
+fn bouc_wen_matches_opensees() {
+    check(
+        "boucwen",
+        BoucWen::opensees(0.1, 100.0, 1.0, 0.5, 0.5, 1.0).unwrap(),
+    );
+    check(
+        "boucwen_n3",
+        BoucWen::opensees_degrading(0.05, 80.0, 3.0, 0.3, 0.7, 1.0, [0.0; 3], 1e-10, 30).unwrap(),
+    );
+    check(
+        "boucwen_degrading",
+        BoucWen::opensees_degrading(
+            0.1,
+            100.0,
+            1.5,
+            0.4,
+            0.6,
+            1.0,
+            [0.02, 0.05, 0.04],
+            1e-8,
+            20,
+        )
+        .unwrap(),
+    );
+}

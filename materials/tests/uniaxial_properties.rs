@@ -16,6 +16,10 @@ struct Case {
     /// The tangent is the secant of the step from the committed state (OpenSees's `IMKBilin`),
     /// checked as such instead of against the derivative.
     secant: bool,
+    /// The tangent is by design not the derivative (OpenSees's buckled `ReinforcingSteel`:
+    /// the unbuckled tangent plus the buckling curve's slope at a fixed unbuckled stress); only
+    /// the revert properties are checked.
+    derivative: bool,
 }
 
 fn case(
@@ -30,6 +34,7 @@ fn case(
         strain,
         stiffness,
         secant: false,
+        derivative: true,
     }
 }
 
@@ -267,7 +272,115 @@ fn cases() -> Vec<Case> {
                 10000.0,
             )
         },
+        case(
+            "Pinching4-energy",
+            pinching4(Pinching4Damage::Energy),
+            0.01,
+            125000.0,
+        ),
+        case(
+            "Pinching4-cycle",
+            pinching4(Pinching4Damage::Cycle),
+            0.01,
+            125000.0,
+        ),
+        case(
+            "ReinforcingSteel",
+            reinforcing(ReinforcingSteelOptions::default()),
+            0.01,
+            29000.0,
+        ),
+        case(
+            "ReinforcingSteel-fatigue-iso",
+            reinforcing(ReinforcingSteelOptions {
+                fatigue: [0.26, 0.506, 0.389],
+                iso_hard: [4.3, 0.01],
+                ..Default::default()
+            }),
+            0.01,
+            29000.0,
+        ),
+        Case {
+            derivative: false,
+            ..case(
+                "ReinforcingSteel-GABuck",
+                reinforcing(ReinforcingSteelOptions {
+                    buckling: Buckling::Gomes {
+                        slenderness: 6.0,
+                        reduction: 0.4,
+                        gamma: 0.5,
+                    },
+                    ..Default::default()
+                }),
+                0.01,
+                29000.0,
+            )
+        },
+        Case {
+            derivative: false,
+            ..case(
+                "ReinforcingSteel-DMBuck",
+                reinforcing(ReinforcingSteelOptions {
+                    buckling: Buckling::Dhakal {
+                        slenderness: 8.0,
+                        alpha: 0.9,
+                    },
+                    ..Default::default()
+                }),
+                0.01,
+                29000.0,
+            )
+        },
+        case(
+            "BoucWen-OpenSees-degrading",
+            BoucWen::opensees_degrading(
+                0.1,
+                100.0,
+                1.5,
+                0.4,
+                0.6,
+                1.0,
+                [0.02, 0.05, 0.04],
+                1e-12,
+                50,
+            )
+            .unwrap(),
+            0.5,
+            100.0,
+        ),
     ]
+}
+
+fn pinching4(damage: Pinching4Damage) -> Pinching4 {
+    let side = |p: [(f64, f64); 4], r: [f64; 3]| Pinching4Side {
+        points: p,
+        r_disp: r[0],
+        r_force: r[1],
+        u_force: r[2],
+    };
+    let law = |g: [f64; 4], limit: f64| DamageLaw { g, limit };
+    Pinching4::new(
+        side(
+            [(0.002, 250.0), (0.008, 400.0), (0.02, 450.0), (0.04, 100.0)],
+            [0.5, 0.25, 0.05],
+        ),
+        side(
+            [(-0.0015, -200.0), (-0.007, -350.0), (-0.025, -400.0), (-0.045, -80.0)],
+            [0.4, 0.2, 0.1],
+        ),
+        [
+            law([1.0, 0.2, 0.3, 0.2], 0.9),
+            law([0.5, 0.5, 2.0, 2.0], 0.5),
+            law([1.0, 0.0, 1.0, 1.0], 0.9),
+        ],
+        10.0,
+        damage,
+    )
+    .unwrap()
+}
+
+fn reinforcing(o: ReinforcingSteelOptions) -> ReinforcingSteel {
+    ReinforcingSteel::with_options(60.0, 90.0, 29000.0, 1000.0, 0.008, 0.12, o).unwrap()
 }
 
 fn hysteretic() -> Hysteretic {
@@ -338,6 +451,9 @@ proptest! {
                     let k = if secant == 0.0 { 1e-6 } else { secant };
                     prop_assert!((m.tangent() - k).abs() <= 1e-9 * c.stiffness, "{}: tangent {} vs secant {}", c.name, m.tangent(), k);
                 }
+                continue;
+            }
+            if !c.derivative {
                 continue;
             }
             // Warm-up trials around `eps` (a no-op for path-independent trials).

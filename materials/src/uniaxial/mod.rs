@@ -1,6 +1,7 @@
 //! Uniaxial stress-strain laws (OpenSees `uniaxialMaterial` equivalents).
 
 mod bouc_wen;
+mod committed;
 mod concrete01;
 mod concrete02;
 mod concrete04;
@@ -17,7 +18,9 @@ mod init_strain;
 mod min_max;
 mod mod_imk;
 mod multi_linear;
+mod pinching4;
 mod parallel;
+mod reinforcing_steel;
 mod root;
 mod series;
 mod steel01;
@@ -25,7 +28,10 @@ mod steel02;
 mod steel_mpf;
 mod viscous;
 
-pub use bouc_wen::BoucWen;
+pub use bouc_wen::{
+    BoucWen, OPENSEES_MAX_ITER as BOUC_WEN_MAX_ITER, OPENSEES_TOL as BOUC_WEN_TOL,
+};
+pub use committed::Committed;
 pub use concrete01::Concrete01;
 pub use concrete02::Concrete02;
 pub use concrete04::Concrete04;
@@ -43,6 +49,8 @@ pub use min_max::MinMax;
 pub use mod_imk::{ImkParameters, ModIMKPeakOriented};
 pub use multi_linear::MultiLinear;
 pub use parallel::Parallel;
+pub use pinching4::{DamageLaw, Pinching4, Pinching4Damage, Pinching4Side};
+pub use reinforcing_steel::{Buckling, ReinforcingSteel, ReinforcingSteelOptions};
 pub use root::bracketed_newton;
 pub use series::Series;
 pub use steel01::Steel01;

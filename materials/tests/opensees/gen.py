@@ -40,6 +40,16 @@ CONC_PEAKS = [0.0001, -0.001, 0.0002, -0.002, -0.001, -0.003, 0.0005, -0.004, -0
 IMK_PEAKS = [0.005, -0.005, 0.015, -0.015, 0.03, -0.03, 0.02, -0.01, 0.05, -0.05, 0.08, -0.1,
              0.0]
 
+PINCH_PEAKS = [0.003, -0.003, 0.006, -0.004, 0.002, -0.001, 0.01, -0.008, 0.004, -0.002, 0.015,
+               -0.015, 0.02, 0.01, 0.025, -0.03, -0.02, 0.03, -0.035, 0.01, -0.045, 0.0]
+RS_PEAKS = [0.003, -0.002, 0.015, 0.008, 0.012, -0.01, -0.004, -0.008, 0.03, 0.02, 0.025, 0.01,
+            0.028, -0.02, 0.04, -0.03, -0.025, -0.028, 0.06, 0.05, 0.055, -0.02, 0.0]
+PINCH_BACKBONE = [250.0, 0.002, 400.0, 0.008, 450.0, 0.02, 100.0, 0.04,
+                  -200.0, -0.0015, -350.0, -0.007, -400.0, -0.025, -80.0, -0.045]
+PINCH_DAMAGE = [1.0, 0.2, 0.3, 0.2, 0.9, 0.5, 0.5, 2.0, 2.0, 0.5, 1.0, 0.0, 1.0, 1.0, 0.9, 10.0]
+BW_PEAKS = [0.5, -0.5, 1.5, -1.0, 0.3, -0.2, 3.0, -3.0, 1.0, 2.0, -4.0, 0.0]
+RS_BASE = ['ReinforcingSteel', 1, 60.0, 90.0, 29000.0, 1000.0, 0.008, 0.12]
+
 # name: (list of uniaxialMaterial argument lists, the last one tested; strain peaks; increments)
 CASES = {
     'hysteretic3': (
@@ -142,6 +152,41 @@ CASES = {
         [['IMKBilin', 1, 10000.0, 0.02, 0.06, 0.09, 100.0, 1.15, 0.3, 0.03, 0.08, 0.12, 80.0, 1.2,
           0.2, 0.6, 0.8, 0.7, 1.2, 1.0, 0.9, 1.0, 0.8]],
         IMK_PEAKS, 600),
+    'pinching4_energy': (
+        [['Pinching4', 1] + PINCH_BACKBONE + [0.5, 0.25, 0.05, 0.4, 0.2, 0.1] + PINCH_DAMAGE
+         + ['energy']],
+        PINCH_PEAKS, 800),
+    'pinching4_cycle': (
+        [['Pinching4', 1] + PINCH_BACKBONE + [0.5, 0.25, 0.05, 0.4, 0.2, 0.1] + PINCH_DAMAGE
+         + ['cycle']],
+        PINCH_PEAKS, 800),
+    # symmetric form, no damage, uForce above rForce (the rule without the 1e-8 gap)
+    'pinching4_sym': (
+        [['Pinching4', 1, 250.0, 0.002, 400.0, 0.008, 450.0, 0.02, 420.0, 0.04, 0.3, 0.2, 0.3]
+         + [0.0] * 15 + [10.0, 'energy']],
+        PINCH_PEAKS, 800),
+    # symmetric form, damage by cycles, pinching points beyond the straight path
+    'pinching4_sym_cycle': (
+        [['Pinching4', 1, 100.0, 0.004, 160.0, 0.01, 180.0, 0.03, 60.0, 0.05, 0.8, 0.1, 0.0,
+          0.6, 0.3, 1.0, 1.0, 0.8, 0.3, 0.2, 1.5, 1.5, 0.6, 0.4, 0.2, 1.0, 1.0, 0.7, 5.0, 'Cycle']],
+        PINCH_PEAKS, 800),
+    'reinforcing': (
+        [RS_BASE], RS_PEAKS, 900),
+    'reinforcing_gabuck': (
+        [RS_BASE + ['-GABuck', 6.0, 1.0, 0.4, 0.5]], RS_PEAKS, 900),
+    'reinforcing_dmbuck': (
+        [RS_BASE + ['-DMBuck', 8.0, 0.9]], RS_PEAKS, 900),
+    'reinforcing_fatigue': (
+        [RS_BASE + ['-CMFatigue', 0.26, 0.506, 0.389]], RS_PEAKS + [0.05, -0.03] * 4 + [0.0],
+        1400),
+    'reinforcing_iso_mp': (
+        [RS_BASE + ['-MPCurveParams', 0.3, 20.0, 3.0, '-IsoHard', 4.3, 0.01]], RS_PEAKS, 900),
+    'boucwen': (
+        [['BoucWen', 1, 0.1, 100.0, 1.0, 0.5, 0.5, 1.0, 0.0, 0.0, 0.0]], BW_PEAKS, 600),
+    'boucwen_n3': (
+        [['BoucWen', 1, 0.05, 80.0, 3.0, 0.3, 0.7, 1.0, 0.0, 0.0, 0.0, 1e-10, 30]], BW_PEAKS, 600),
+    'boucwen_degrading': (
+        [['BoucWen', 1, 0.1, 100.0, 1.5, 0.4, 0.6, 1.0, 0.02, 0.05, 0.04]], BW_PEAKS, 600),
 }
 
 

@@ -2,6 +2,7 @@
 //! under its OpenSees name.
 
 pub mod elements;
+mod materials_hysteretic;
 pub mod materials;
 mod materials_more;
 pub mod sections;
@@ -15,7 +16,10 @@ impl Registry {
         for e in elements::entries() {
             r.add_element(e);
         }
-        for m in materials::entries() {
+        for m in materials::entries()
+            .into_iter()
+            .chain(materials_hysteretic::entries())
+        {
             r.add_material(m);
         }
         for s in sections::entries() {
