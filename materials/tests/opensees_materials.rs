@@ -362,6 +362,18 @@ fn reinforcing_steel_matches_opensees() {
             ..d
         }),
     );
+    // the bar fails (fatigue, with Dhakal buckling) at row 496: zero stress and tangent after
+    check(
+        "reinforcing_fatigue_fail",
+        reinforcing(ReinforcingSteelOptions {
+            fatigue: [0.12, 0.5, 0.2],
+            buckling: Buckling::Dhakal {
+                slenderness: 10.0,
+                alpha: 0.75,
+            },
+            ..d
+        }),
+    );
     check(
         "reinforcing_iso_mp",
         reinforcing(ReinforcingSteelOptions {

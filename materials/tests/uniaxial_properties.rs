@@ -16,9 +16,10 @@ struct Case {
     /// The tangent is the secant of the step from the committed state (OpenSees's `IMKBilin`),
     /// checked as such instead of against the derivative.
     secant: bool,
-    /// The tangent is by design not the derivative (OpenSees's buckled `ReinforcingSteel`:
-    /// the unbuckled tangent plus the buckling curve's slope at a fixed unbuckled stress); only
-    /// the revert properties are checked.
+    /// The tangent is by design not the derivative (OpenSees's `ReinforcingSteel` with
+    /// buckling: the unbuckled tangent plus the buckling curve's slope at a fixed unbuckled
+    /// stress; with fatigue: without the derivative of the strength factor); only the revert
+    /// properties are checked.
     derivative: bool,
 }
 
@@ -291,15 +292,28 @@ fn cases() -> Vec<Case> {
             29000.0,
         ),
         case(
-            "ReinforcingSteel-fatigue-iso",
+            "ReinforcingSteel-iso",
             reinforcing(ReinforcingSteelOptions {
-                fatigue: [0.26, 0.506, 0.389],
                 iso_hard: [4.3, 0.01],
+                mp_curve: [0.3, 20.0, 3.0],
                 ..Default::default()
             }),
             0.01,
             29000.0,
         ),
+        // OpenSees's tangent leaves out the strain derivative of the fatigue strength factor
+        Case {
+            derivative: false,
+            ..case(
+                "ReinforcingSteel-fatigue",
+                reinforcing(ReinforcingSteelOptions {
+                    fatigue: [0.26, 0.506, 0.389],
+                    ..Default::default()
+                }),
+                0.01,
+                29000.0,
+            )
+        },
         Case {
             derivative: false,
             ..case(

@@ -187,6 +187,10 @@ CASES = {
         [['BoucWen', 1, 0.05, 80.0, 3.0, 0.3, 0.7, 1.0, 0.0, 0.0, 0.0, 1e-10, 30]], BW_PEAKS, 600),
     'boucwen_degrading': (
         [['BoucWen', 1, 0.1, 100.0, 1.5, 0.4, 0.6, 1.0, 0.02, 0.05, 0.04]], BW_PEAKS, 600),
+    # fatigue strong enough to fail the bar within the history (zero stress thereafter)
+    'reinforcing_fatigue_fail': (
+        [RS_BASE + ['-CMFatigue', 0.12, 0.5, 0.2, '-DMBuck', 10.0, 0.75]],
+        RS_PEAKS + [0.05, -0.03] * 4 + [0.0], 1400),
 }
 
 
