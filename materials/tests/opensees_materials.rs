@@ -290,7 +290,9 @@ fn pinching4_matches_opensees() {
         [0.5, 0.25, 0.05],
     );
     let neg = pinching_side(
-        [-200.0, -0.0015, -350.0, -0.007, -400.0, -0.025, -80.0, -0.045],
+        [
+            -200.0, -0.0015, -350.0, -0.007, -400.0, -0.025, -80.0, -0.045,
+        ],
         [0.4, 0.2, 0.1],
     );
     let laws = pinching_laws([
@@ -396,17 +398,7 @@ fn bouc_wen_matches_opensees() {
     );
     check(
         "boucwen_degrading",
-        BoucWen::opensees_degrading(
-            0.1,
-            100.0,
-            1.5,
-            0.4,
-            0.6,
-            1.0,
-            [0.02, 0.05, 0.04],
-            1e-8,
-            20,
-        )
-        .unwrap(),
+        BoucWen::opensees_degrading(0.1, 100.0, 1.5, 0.4, 0.6, 1.0, [0.02, 0.05, 0.04], 1e-8, 20)
+            .unwrap(),
     );
 }

@@ -275,3 +275,107 @@ fn imk_bilin_rejects_bad_parameters() {
         "D_neg",
     );
 }
+
+#[test]
+fn pinching4_rejects_bad_backbones() {
+    let side = |points| Pinching4Side {
+        points,
+        r_disp: 0.5,
+        r_force: 0.25,
+        u_force: 0.05,
+    };
+    let good = [(0.002, 250.0), (0.008, 400.0), (0.02, 450.0), (0.04, 100.0)];
+    let none = [DamageLaw::NONE; 3];
+    let sym = |p| Pinching4::symmetric(side(p), none, 10.0, Pinching4Damage::Energy);
+    named(
+        sym([(0.002, 250.0), (0.001, 400.0), (0.02, 450.0), (0.04, 100.0)]),
+        "Pinching4",
+        "d2p",
+    );
+    named(
+        sym([
+            (0.002, -250.0),
+            (0.008, 400.0),
+            (0.02, 450.0),
+            (0.04, 100.0),
+        ]),
+        "Pinching4",
+        "f1p",
+    );
+    named(
+        sym([
+            (0.002, 250.0),
+            (0.008, f64::NAN),
+            (0.02, 450.0),
+            (0.04, 100.0),
+        ]),
+        "Pinching4",
+        "f2p",
+    );
+    let neg = side([
+        (-0.002, -250.0),
+        (-0.008, -400.0),
+        (0.02, -450.0),
+        (-0.04, -100.0),
+    ]);
+    named(
+        Pinching4::new(side(good), neg, none, 10.0, Pinching4Damage::Cycle),
+        "Pinching4",
+        "d3n",
+    );
+}
+
+#[test]
+fn reinforcing_steel_rejects_bad_parameters() {
+    let rs = |fy, fu, esh, eult| ReinforcingSteel::new(fy, fu, 29000.0, 1000.0, esh, eult);
+    named(rs(-60.0, 90.0, 0.008, 0.12), "ReinforcingSteel", "fy");
+    named(rs(60.0, 50.0, 0.008, 0.12), "ReinforcingSteel", "fu");
+    named(rs(60.0, 90.0, 0.001, 0.12), "ReinforcingSteel", "esh");
+    named(rs(60.0, 90.0, 0.008, 0.005), "ReinforcingSteel", "eult");
+    let dhakal = ReinforcingSteelOptions {
+        buckling: Buckling::Dhakal {
+            slenderness: 8.0,
+            alpha: 0.5,
+        },
+        ..Default::default()
+    };
+    named(
+        ReinforcingSteel::with_options(60.0, 90.0, 29000.0, 1000.0, 0.008, 0.12, dhakal),
+        "ReinforcingSteel",
+        "alpha",
+    );
+    let mut m = ReinforcingSteel::new(60.0, 90.0, 29000.0, 1000.0, 0.008, 0.12).unwrap();
+    assert!(matches!(
+        m.set_trial(-0.96, 0.0),
+        Err(MaterialError::Other { .. })
+    ));
+}
+
+#[test]
+fn opensees_bouc_wen_rejects_bad_parameters() {
+    named(
+        BoucWen::opensees_degrading(
+            0.1,
+            100.0,
+            1.0,
+            0.5,
+            0.5,
+            1.0,
+            [f64::NAN, 0.0, 0.0],
+            1e-8,
+            20,
+        ),
+        "BoucWen",
+        "deltaA",
+    );
+    named(
+        BoucWen::opensees_degrading(0.1, 100.0, 1.0, 0.5, 0.5, 1.0, [0.0; 3], 0.0, 20),
+        "BoucWen",
+        "tol",
+    );
+    named(
+        BoucWen::opensees_degrading(0.1, 100.0, 1.0, 0.5, 0.5, 1.0, [0.0; 3], 1e-8, 0),
+        "BoucWen",
+        "maxNumIter",
+    );
+}

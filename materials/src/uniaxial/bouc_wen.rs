@@ -243,9 +243,9 @@ impl BoucWen {
             let b1 = (1.0 - alpha) * ko * z;
             let b2 = (1.0 - alpha) * ko * du;
             let b3 = du / eta;
-            let b4 = -b3 * d_a * b1 - b3 * zn * psi * d_nu * b1
-                - phi / (eta * eta) * du * d_eta * b1
-                + phi / eta;
+            let b4 =
+                -b3 * d_a * b1 - b3 * zn * psi * d_nu * b1 - phi / (eta * eta) * du * d_eta * b1
+                    + phi / eta;
             let b5 = 1.0
                 + b3 * d_a * b2
                 + b3 * n * z.abs().powf(n - 1.0) * signum(z) * psi * nu

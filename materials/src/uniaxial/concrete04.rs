@@ -1,6 +1,7 @@
 //! Popovics concrete with Karsan-Jirsa unloading and exponential tension softening (OpenSees
 //! `Concrete04`, N. Mitra 2004).
 
+use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -44,8 +45,7 @@ pub struct Concrete04 {
     ft: f64,
     etu: f64,
     beta: f64,
-    trial: State,
-    committed: State,
+    state: Committed<State>,
 }
 
 impl Concrete04 {
@@ -112,8 +112,7 @@ impl Concrete04 {
             ft,
             etu,
             beta,
-            trial: virgin,
-            committed: virgin,
+            state: Committed::new(virgin),
         })
     }
 
@@ -131,8 +130,8 @@ impl Concrete04 {
     }
 
     fn with_virgin(mut self, ten_slope: f64) -> Self {
-        self.committed = Self::virgin(self.ec0, ten_slope);
-        self.trial = self.committed;
+        self.state
+            .revert_to_start(Self::virgin(self.ec0, ten_slope));
         self
     }
 
@@ -203,19 +202,19 @@ impl UniaxialMaterial for Concrete04 {
 
     fn set_trial(&mut self, strain: f64, strain_rate: f64) -> Result<(), MaterialError> {
         check_finite(NAME, &[strain, strain_rate])?;
-        let c = self.committed;
+        let c = *self.state.committed();
         let mut t = c;
         if self.ft == 0.0 && strain > 0.0 {
             t.strain = strain;
             t.stress = 0.0;
             t.tangent = 0.0;
             t.ten_slope = 0.0;
-            self.trial = t;
+            self.state.set(t);
             return Ok(());
         }
         let d = strain - c.strain;
         if d.abs() < f64::EPSILON {
-            self.trial = t;
+            self.state.set(t);
             return Ok(());
         }
         t.strain = strain;
@@ -250,31 +249,30 @@ impl UniaxialMaterial for Concrete04 {
             t.stress = 0.0;
             t.tangent = 0.0;
         }
-        self.trial = t;
+        self.state.set(t);
         Ok(())
     }
 
     fn strain(&self) -> f64 {
-        self.trial.strain
+        self.state.trial().strain
     }
     fn stress(&self) -> f64 {
-        self.trial.stress
+        self.state.trial().stress
     }
     fn tangent(&self) -> f64 {
-        self.trial.tangent
+        self.state.trial().tangent
     }
     fn initial_tangent(&self) -> f64 {
         self.ec0
     }
     fn commit(&mut self) {
-        self.committed = self.trial;
+        self.state.commit();
     }
     fn revert(&mut self) {
-        self.trial = self.committed;
+        self.state.revert();
     }
     fn revert_to_start(&mut self) {
         let ten = if self.ft == 0.0 { 0.0 } else { self.ec0 };
-        self.committed = Self::virgin(self.ec0, ten);
-        self.trial = self.committed;
+        self.state.revert_to_start(Self::virgin(self.ec0, ten));
     }
 }

@@ -2,6 +2,7 @@
 //! `Hysteretic`, class `HystereticMaterial`, M. H. Scott's modification of Filippou's
 //! `Hyster2.f90`).
 
+use super::committed::Committed;
 use crate::validate::{invalid, non_negative, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -166,8 +167,7 @@ pub struct Hysteretic {
     beta: f64,
     /// Area under both backbones to the third points (`energyA`).
     energy_mono: f64,
-    trial: State,
-    committed: State,
+    state: Committed<State>,
 }
 
 impl Hysteretic {
@@ -260,8 +260,7 @@ impl Hysteretic {
             damage2: non_negative(NAME, "damage2", damage2)?,
             beta: non_negative(NAME, "beta", beta)?,
             energy_mono,
-            trial: virgin,
-            committed: virgin,
+            state: Committed::new(virgin),
         })
     }
 
@@ -272,7 +271,7 @@ impl Hysteretic {
         let b = 1 - a;
         let sign = if a == 0 { 1.0 } else { -1.0 };
         let (ahead, behind) = (&self.side[a], &self.side[b]);
-        let c = &self.committed;
+        let c = self.state.committed();
         // Local frame: `peak_a >= 0`, `peak_b` is the (mirrored, <= 0) peak on the other side.
         let (c_peak_a, c_peak_b) = (sign * c.peak[a], sign * c.peak[b]);
         let (c_strain, c_stress) = (sign * c.strain, sign * c.stress);
@@ -394,10 +393,10 @@ impl UniaxialMaterial for Hysteretic {
 
     fn set_trial(&mut self, strain: f64, strain_rate: f64) -> Result<(), MaterialError> {
         check_finite(NAME, &[strain, strain_rate])?;
-        let c = self.committed;
+        let c = *self.state.committed();
         let d = strain - c.strain;
         if d.abs() < f64::EPSILON {
-            self.trial = c;
+            self.state.set(c);
             return Ok(());
         }
         let mut t = c;
@@ -421,30 +420,30 @@ impl UniaxialMaterial for Hysteretic {
             self.increment(0, &mut t, d);
         }
         t.energy = c.energy + 0.5 * (c.stress + t.stress) * d;
-        self.trial = t;
+        self.state.set(t);
         Ok(())
     }
 
     fn strain(&self) -> f64 {
-        self.trial.strain
+        self.state.trial().strain
     }
     fn stress(&self) -> f64 {
-        self.trial.stress
+        self.state.trial().stress
     }
     fn tangent(&self) -> f64 {
-        self.trial.tangent
+        self.state.trial().tangent
     }
     fn initial_tangent(&self) -> f64 {
         self.side[0].slope[0]
     }
     fn commit(&mut self) {
-        self.committed = self.trial;
+        self.state.commit();
     }
     fn revert(&mut self) {
-        self.trial = self.committed;
+        self.state.revert();
     }
     fn revert_to_start(&mut self) {
-        self.committed = State::virgin(self.side[0].slope[0]);
-        self.trial = self.committed;
+        self.state
+            .revert_to_start(State::virgin(self.side[0].slope[0]));
     }
 }

@@ -18,8 +18,8 @@ mod init_strain;
 mod min_max;
 mod mod_imk;
 mod multi_linear;
-mod pinching4;
 mod parallel;
+mod pinching4;
 mod reinforcing_steel;
 mod root;
 mod series;
@@ -28,9 +28,7 @@ mod steel02;
 mod steel_mpf;
 mod viscous;
 
-pub use bouc_wen::{
-    BoucWen, OPENSEES_MAX_ITER as BOUC_WEN_MAX_ITER, OPENSEES_TOL as BOUC_WEN_TOL,
-};
+pub use bouc_wen::{BoucWen, OPENSEES_MAX_ITER as BOUC_WEN_MAX_ITER, OPENSEES_TOL as BOUC_WEN_TOL};
 pub use committed::Committed;
 pub use concrete01::Concrete01;
 pub use concrete02::Concrete02;

@@ -2,6 +2,7 @@
 //! (OpenSees `ModIMKPeakOriented`, Lignos and Krawinkler 2011, with Ribeiro and Barbosa's
 //! `nFactor` of 2013).
 
+use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -232,8 +233,7 @@ impl Envelope {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModIMKPeakOriented {
     p: ImkParameters,
-    trial: State,
-    committed: State,
+    state: Committed<State>,
     /// OpenSees's `commitCalledOnce`: a zero strain step is skipped only after a commit.
     committed_once: bool,
 }
@@ -279,8 +279,7 @@ impl ModIMKPeakOriented {
         let virgin = Self::virgin(&p);
         Ok(Self {
             p,
-            trial: virgin,
-            committed: virgin,
+            state: Committed::new(virgin),
             committed_once: false,
         })
     }
@@ -426,7 +425,7 @@ impl ModIMKPeakOriented {
 
     /// One trial from the committed state (OpenSees's `setTrialStrain`).
     fn determine(&self, strain: f64) -> State {
-        let mut t = self.committed;
+        let mut t = *self.state.committed();
         let mut d = strain;
         let delta = d - t.d;
         t.deg = false;
@@ -760,39 +759,38 @@ impl UniaxialMaterial for ModIMKPeakOriented {
 
     fn set_trial(&mut self, strain: f64, strain_rate: f64) -> Result<(), MaterialError> {
         check_finite(NAME, &[strain, strain_rate])?;
-        let c = &self.committed;
+        let c = self.state.committed();
         if (strain - c.d).abs() < 1.0e-18 && strain != 0.0 && self.committed_once {
-            self.trial = self.committed;
+            self.state.revert();
             return Ok(());
         }
         let t = self.determine(strain);
         check_finite(NAME, &[t.f, t.tangent])?;
-        self.trial = t;
+        self.state.set(t);
         Ok(())
     }
 
     fn strain(&self) -> f64 {
-        self.trial.d
+        self.state.trial().d
     }
     fn stress(&self) -> f64 {
-        self.trial.f
+        self.state.trial().f
     }
     fn tangent(&self) -> f64 {
-        self.trial.tangent
+        self.state.trial().tangent
     }
     fn initial_tangent(&self) -> f64 {
-        self.trial.ke
+        self.state.trial().ke
     }
     fn commit(&mut self) {
         self.committed_once = true;
-        self.committed = self.trial;
+        self.state.commit();
     }
     fn revert(&mut self) {
-        self.trial = self.committed;
+        self.state.revert();
     }
     fn revert_to_start(&mut self) {
         self.committed_once = false;
-        self.committed = Self::virgin(&self.p);
-        self.trial = self.committed;
+        self.state.revert_to_start(Self::virgin(&self.p));
     }
 }

@@ -140,8 +140,18 @@ impl Pinching4 {
         g_e: f64,
         damage: Pinching4Damage,
     ) -> Result<Self, MaterialError> {
-        side_ok(&pos, 1.0, ["d1p", "d2p", "d3p", "d4p"], "f1p")?;
-        side_ok(&neg, -1.0, ["d1n", "d2n", "d3n", "d4n"], "f1n")?;
+        side_ok(
+            &pos,
+            1.0,
+            ["d1p", "d2p", "d3p", "d4p"],
+            ["f1p", "f2p", "f3p", "f4p"],
+        )?;
+        side_ok(
+            &neg,
+            -1.0,
+            ["d1n", "d2n", "d3n", "d4n"],
+            ["f1n", "f2n", "f3n", "f4n"],
+        )?;
         const LAW: [[&str; 5]; 3] = [
             ["gK1", "gK2", "gK3", "gK4", "gKLim"],
             ["gD1", "gD2", "gD3", "gD4", "gDLim"],
@@ -540,12 +550,12 @@ fn side_ok(
     s: &Pinching4Side,
     sign: f64,
     strains: [&'static str; 4],
-    f1: &'static str,
+    stresses: [&'static str; 4],
 ) -> Result<(), MaterialError> {
     let mut previous = 0.0;
-    for (&(d, f), name) in s.points.iter().zip(strains) {
+    for ((&(d, f), name), f_name) in s.points.iter().zip(strains).zip(stresses) {
         finite(NAME, name, d)?;
-        finite(NAME, f1, f)?;
+        finite(NAME, f_name, f)?;
         if sign * d <= previous {
             let reason = if sign > 0.0 {
                 "strains must increase from 0 (0 < d1p < d2p < d3p < d4p)"
@@ -561,7 +571,13 @@ fn side_ok(
     } else {
         "must be < 0"
     };
-    require(NAME, f1, s.points[0].1, sign * s.points[0].1 > 0.0, reason)?;
+    require(
+        NAME,
+        stresses[0],
+        s.points[0].1,
+        sign * s.points[0].1 > 0.0,
+        reason,
+    )?;
     let names = if sign > 0.0 {
         ["rDispP", "rForceP", "uForceP"]
     } else {

@@ -1,6 +1,7 @@
 //! Menegotto-Pinto steel with Filippou's isotropic hardening and asymmetric yield (OpenSees
 //! `SteelMPF`, Kolozvari, Orakcal and Wallace 2015).
 
+use super::committed::Committed;
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -82,8 +83,7 @@ pub struct SteelMPF {
     /// Isotropic hardening `(coefficient, threshold)` of the curve toward each side: `(a3, a4)`
     /// toward positive, `(a1, a2)` toward negative (OpenSees's `a5 a6` and `a3 a4`).
     iso: [(f64, f64); 2],
-    trial: State,
-    committed: State,
+    state: Committed<State>,
 }
 
 impl SteelMPF {
@@ -140,8 +140,7 @@ impl SteelMPF {
             a1: cr1 * r0,
             a2: cr2,
             iso: [(a[2], a[3]), (a[0], a[1])],
-            trial: virgin,
-            committed: virgin,
+            state: Committed::new(virgin),
         })
     }
 
@@ -200,12 +199,12 @@ impl SteelMPF {
     /// A reversal: a new curve toward side `s` from the committed point (local coordinates).
     fn reverse(&self, t: &mut State, s: usize, e: f64, e_old: f64, sig_old: f64) {
         let o = 1 - s;
-        let c = self.committed.side[s];
+        let c = self.state.committed().side[s];
         let side = &mut t.side[s];
         side.prev = c.cur;
         side.cur.er = e_old;
         side.cur.sigr = sig_old;
-        t.nloop = self.committed.nloop + 1;
+        t.nloop = self.state.committed().nloop + 1;
         if side.cur.er < c.extreme {
             side.extreme = side.cur.er;
         } else {
@@ -224,7 +223,7 @@ impl SteelMPF {
         let em = match t.nloop {
             1 => cur.e0,
             2 => self.ey[s],
-            _ => -self.committed.side[o].cur.er,
+            _ => -self.state.committed().side[o].cur.er,
         };
         let ksi = ((em - cur.e0) / self.ey[s]).abs();
         cur.r = (self.r0 - self.a1 * ksi / (self.a2 + ksi)).min(c.cur.r);
@@ -259,7 +258,7 @@ impl UniaxialMaterial for SteelMPF {
 
     fn set_trial(&mut self, strain: f64, strain_rate: f64) -> Result<(), MaterialError> {
         check_finite(NAME, &[strain, strain_rate])?;
-        let c = self.committed;
+        let c = *self.state.committed();
         let mut t = c;
         t.strain = strain;
         if c.inc == 0 {
@@ -289,30 +288,29 @@ impl UniaxialMaterial for SteelMPF {
                 self.follow(&mut t, s, sign * strain);
             }
         }
-        self.trial = t;
+        self.state.set(t);
         Ok(())
     }
 
     fn strain(&self) -> f64 {
-        self.trial.strain
+        self.state.trial().strain
     }
     fn stress(&self) -> f64 {
-        self.trial.stress
+        self.state.trial().stress
     }
     fn tangent(&self) -> f64 {
-        self.trial.tangent
+        self.state.trial().tangent
     }
     fn initial_tangent(&self) -> f64 {
         self.e0
     }
     fn commit(&mut self) {
-        self.committed = self.trial;
+        self.state.commit();
     }
     fn revert(&mut self) {
-        self.trial = self.committed;
+        self.state.revert();
     }
     fn revert_to_start(&mut self) {
-        self.committed = Self::virgin(self.r0, self.e0);
-        self.trial = self.committed;
+        self.state.revert_to_start(Self::virgin(self.r0, self.e0));
     }
 }

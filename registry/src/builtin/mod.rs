@@ -2,8 +2,8 @@
 //! under its OpenSees name.
 
 pub mod elements;
-mod materials_hysteretic;
 pub mod materials;
+mod materials_hysteretic;
 mod materials_more;
 pub mod sections;
 

@@ -133,8 +133,7 @@ impl Curve {
         self.fa
             + self.ka
                 * (e - self.ea)
-                * (self.q
-                    - (self.q - 1.0) / (self.x(e).powf(self.r) + 1.0).powf(1.0 / self.r))
+                * (self.q - (self.q - 1.0) / (self.x(e).powf(self.r) + 1.0).powf(1.0 / self.r))
     }
 
     /// Tangent on the branch at `e` (`MP_E`).

@@ -228,7 +228,13 @@ impl ReinforcingSteel {
         for (v, n) in o.mp_curve.iter().zip(["R1", "R2", "R3"]) {
             finite(NAME, n, *v)?;
         }
-        let a1 = require(NAME, "a1", o.iso_hard[0], o.iso_hard[0] >= 0.0, "must be >= 0")?;
+        let a1 = require(
+            NAME,
+            "a1",
+            o.iso_hard[0],
+            o.iso_hard[0] >= 0.0,
+            "must be >= 0",
+        )?;
         let hard_limit = require(
             NAME,
             "limit",
@@ -321,8 +327,8 @@ impl ReinforcingSteel {
                 let root = (bar.fyp / bar.esp * 2000.0).sqrt();
                 let e_star = -(55.0 - 2.3 * root * slenderness).max(7.0) * bar.eyp;
                 let f_star_l = t.backbone.stress(bar, e_star);
-                let f_star = (f_star_l * alpha * (1.1 - 0.016 * root * slenderness))
-                    .min(-0.2 * bar.fyp);
+                let f_star =
+                    (f_star_l * alpha * (1.1 - 0.016 * root * slenderness)).min(-0.2 * bar.fyp);
                 let average = |f: f64| {
                     if x >= e_star {
                         f * (1.0 - (1.0 - f_star / f_star_l) * (x + bar.eyp) / (e_star + bar.eyp))
