@@ -364,6 +364,15 @@ fn reinforcing_steel_matches_opensees() {
             ..d
         }),
     );
+    // nested inner loops: the transition branches 9 .. 20 and the wrap past the last rule
+    check("reinforcing_nested", reinforcing(d));
+    check(
+        "reinforcing_nested_dmbuck",
+        reinforcing(ReinforcingSteelOptions {
+            buckling: dhakal,
+            ..d
+        }),
+    );
     // the bar fails (fatigue, with Dhakal buckling) at row 496: zero stress and tangent after
     check(
         "reinforcing_fatigue_fail",

@@ -48,6 +48,11 @@ PINCH_BACKBONE = [250.0, 0.002, 400.0, 0.008, 450.0, 0.02, 100.0, 0.04,
                   -200.0, -0.0015, -350.0, -0.007, -400.0, -0.025, -80.0, -0.045]
 PINCH_DAMAGE = [1.0, 0.2, 0.3, 0.2, 0.9, 0.5, 0.5, 2.0, 2.0, 0.5, 1.0, 0.0, 1.0, 1.0, 0.9, 10.0]
 BW_PEAKS = [0.5, -0.5, 1.5, -1.0, 0.3, -0.2, 3.0, -3.0, 1.0, 2.0, -4.0, 0.0]
+# ever smaller inner loops: branches 9 .. 20 of ReinforcingSteel and its wrap past the last rule
+RS_NESTED = [0.03, 0.02, 0.026, 0.022, 0.025, 0.023, 0.0245, 0.0233, 0.0242, 0.0236, 0.0240,
+             0.0237, 0.0239, 0.0238, 0.031, -0.02, -0.012, -0.018, -0.013, -0.017, -0.014, -0.016,
+             -0.0145, -0.0155, -0.015, -0.0153, -0.0151, -0.025, 0.035, 0.01, 0.028, 0.015, 0.026,
+             0.018, 0.033, -0.03, 0.0]
 RS_BASE = ['ReinforcingSteel', 1, 60.0, 90.0, 29000.0, 1000.0, 0.008, 0.12]
 
 # name: (list of uniaxialMaterial argument lists, the last one tested; strain peaks; increments)
@@ -191,6 +196,8 @@ CASES = {
     'reinforcing_fatigue_fail': (
         [RS_BASE + ['-CMFatigue', 0.12, 0.5, 0.2, '-DMBuck', 10.0, 0.75]],
         RS_PEAKS + [0.05, -0.03] * 4 + [0.0], 1400),
+    'reinforcing_nested': ([RS_BASE], RS_NESTED, 1500),
+    'reinforcing_nested_dmbuck': ([RS_BASE + ['-DMBuck', 8.0, 0.9]], RS_NESTED, 1500),
 }
 
 

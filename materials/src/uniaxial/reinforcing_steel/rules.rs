@@ -142,10 +142,10 @@ impl Trial<'_> {
             2 => self.rule2(0),
             3 => self.rule3(0),
             4 => self.rule4(0),
-            5 => self.rule5(0),
-            6 => self.rule6(0),
-            7 => self.rule7(0),
-            8 => self.rule8(0),
+            5 => self.returning(true, 0),
+            6 => self.returning(false, 0),
+            7 => self.first_transition(false, 0),
+            8 => self.first_transition(true, 0),
             -1 => {
                 self.t.stress = 0.0;
                 self.t.tangent = self.m.bar.esp / 1.0e6;
@@ -157,10 +157,10 @@ impl Trial<'_> {
                 0
             }
             b => match b % 4 {
-                0 => self.rule12(0),
-                1 => self.rule9(0),
-                2 => self.rule10(0),
-                _ => self.rule11(0),
+                0 => self.third_transition(true, 0),
+                1 => self.second_transition(true, 0),
+                2 => self.second_transition(false, 0),
+                _ => self.third_transition(false, 0),
             },
         }
     }
@@ -353,7 +353,7 @@ impl Trial<'_> {
             res += self.fit();
             self.t.plastic[3] = 0.0;
             self.t.branch = 5;
-            self.rule5(res);
+            self.returning(true, res);
         } else if self.t.strain - self.t.curve.eb <= ZERO_TOL {
             self.t.plastic[1] = self.t.plastic[2];
             self.t.branch = 2;
@@ -397,7 +397,7 @@ impl Trial<'_> {
             res += self.fit();
             self.t.plastic[3] = 0.0;
             self.t.branch = 6;
-            self.rule6(res);
+            self.returning(false, res);
         } else if self.t.strain - self.t.curve.eb >= -ZERO_TOL {
             self.t.plastic[0] = self.t.plastic[2];
             self.t.branch = 1;
@@ -475,50 +475,6 @@ impl Trial<'_> {
         res
     }
 
-    /// Returning branch toward tension (after a reversal of rule 3).
-    fn rule5(&mut self, res: i32) -> i32 {
-        if self.down() {
-            let res = self.reverse_returning(false, res);
-            self.t.branch = 7;
-            self.rule7(res);
-            res
-        } else if self.t.strain - self.t.curve.eb >= -ZERO_TOL {
-            let c = self.t.curve;
-            let p = self.m.plastic_strain(c.eb - c.ea, c.fb - c.fa);
-            self.swap_plastic(3, p);
-            self.t.branch = 1;
-            self.rule1(res);
-            res
-        } else {
-            self.on_curve();
-            let c = self.t.curve;
-            self.replace_plastic(3, self.t.strain - c.ea, self.t.stress - c.fa);
-            res
-        }
-    }
-
-    /// Returning branch toward compression (after a reversal of rule 4).
-    fn rule6(&mut self, res: i32) -> i32 {
-        if self.up() {
-            let res = self.reverse_returning(true, res);
-            self.t.branch = 8;
-            self.rule8(res);
-            res
-        } else if self.t.strain - self.t.curve.eb <= ZERO_TOL {
-            let c = self.t.curve;
-            let p = self.m.plastic_strain(c.ea - c.eb, c.fa - c.fb);
-            self.swap_plastic(3, p);
-            self.t.branch = 2;
-            self.rule2(res);
-            res
-        } else {
-            self.on_curve();
-            let c = self.t.curve;
-            self.replace_plastic(3, c.ea - self.t.strain, c.fa - self.t.stress);
-            res
-        }
-    }
-
     /// A new branch from the committed point to `eb` on the curve of `past` (the remembered
     /// branch), with the return slope; `toward_positive` is its direction.
     fn branch_to(&mut self, past: i32, eb: f64, toward_positive: bool) -> i32 {
@@ -540,12 +496,7 @@ impl Trial<'_> {
     fn rejoin_first(&mut self, toward_negative: bool, mut res: i32) -> i32 {
         let bar = self.m.bar;
         let c = self.t.curve;
-        let p = if toward_negative {
-            self.m.plastic_strain(c.ea - c.eb, c.fa - c.fb)
-        } else {
-            self.m.plastic_strain(c.eb - c.ea, c.fb - c.fa)
-        };
-        self.swap_plastic(4, p);
+        self.swap_plastic(4, self.branch_plastic());
         let temp_eb = c.eb;
         let ea = self.mapped_start(c.ea);
         let eb = self.t.memory[2].eb;
@@ -585,181 +536,144 @@ impl Trial<'_> {
         res
     }
 
-    /// First transition branch toward compression.
-    fn rule7(&mut self, mut res: i32) -> i32 {
-        if self.up() {
-            let target = self.t.memory[4].ea;
-            res += self.branch_to(self.t.branch - 2, target, true);
-            self.t.re = self.t.curve.ea;
-            self.t.plastic[5] = 0.0;
-            self.t.branch = 9;
-            self.rule9(res);
-        } else if self.t.strain - self.t.curve.eb <= ZERO_TOL {
-            let res = self.rejoin_first(true, res);
-            self.t.branch = 3;
-            self.rule3(res);
-            return res;
+    /// Whether the branch heading `toward_positive` reverses in this step.
+    fn reverses(&self, toward_positive: bool) -> bool {
+        if toward_positive {
+            self.down()
         } else {
-            self.on_curve();
-            let c = self.t.curve;
-            self.replace_plastic(4, c.ea - self.t.strain, c.fa - self.t.stress);
+            self.up()
         }
-        res
     }
 
-    /// First transition branch toward tension.
-    fn rule8(&mut self, mut res: i32) -> i32 {
-        if self.down() {
-            let target = self.t.memory[4].ea;
-            res += self.branch_to(self.t.branch - 2, target, false);
-            self.t.re = self.t.curve.ea;
-            self.t.plastic[5] = 0.0;
-            self.t.branch = 10;
-            self.rule10(res);
-        } else if self.t.strain - self.t.curve.eb >= -ZERO_TOL {
-            let res = self.rejoin_first(false, res);
-            self.t.branch = 4;
-            self.rule4(res);
-            return res;
+    /// Whether the trial strain reached the end `eb` of the branch heading `toward_positive`.
+    fn reached(&self, toward_positive: bool) -> bool {
+        let d = self.t.strain - self.t.curve.eb;
+        if toward_positive {
+            d >= -ZERO_TOL
         } else {
-            self.on_curve();
-            let c = self.t.curve;
-            self.replace_plastic(4, self.t.strain - c.ea, self.t.stress - c.fa);
+            d <= ZERO_TOL
         }
-        res
     }
 
-    /// Rules 9 and 10 reaching their target: the branch two levels up resumes (5 or 9 for
-    /// `toward_positive`, 6 or 10 otherwise).
-    fn resume_outer(&mut self, toward_positive: bool, res: i32) {
+    /// On the current branch: its stress and the plastic strain of half cycle `k`.
+    fn along(&mut self, k: usize) {
+        self.on_curve();
         let c = self.t.curve;
-        let k = slot(self.t.branch);
-        let p = if toward_positive {
-            self.m.plastic_strain(c.eb - c.ea, c.fb - c.fa)
-        } else {
-            self.m.plastic_strain(c.ea - c.eb, c.fa - c.fb)
-        };
-        self.swap_plastic(k, p);
-        self.t.branch -= 4;
-        self.past(self.t.branch);
-        match (toward_positive, self.t.branch) {
-            (true, 5) => self.rule5(res),
-            (true, _) => self.rule9(res),
-            (false, 6) => self.rule6(res),
-            (false, _) => self.rule10(res),
-        };
+        self.replace_plastic(k, self.t.strain - c.ea, self.t.stress - c.fa);
     }
 
-    /// Second transition branch toward tension (branches 9, 13, 17).
-    fn rule9(&mut self, mut res: i32) -> i32 {
-        if self.down() {
+    /// The plastic strain of the whole current branch (`getPlasticStrain(eb - ea, fb - fa)`;
+    /// its magnitudes do not depend on the direction).
+    fn branch_plastic(&self) -> f64 {
+        let c = self.t.curve;
+        self.m.plastic_strain(c.eb - c.ea, c.fb - c.fa)
+    }
+
+    /// Rules 5 (`toward_positive`: toward tension, after a reversal of rule 3) and 6: the
+    /// returning branches.
+    fn returning(&mut self, toward_positive: bool, res: i32) -> i32 {
+        if self.reverses(toward_positive) {
+            let res = self.reverse_returning(!toward_positive, res);
+            self.t.branch = if toward_positive { 7 } else { 8 };
+            self.first_transition(!toward_positive, res);
+            res
+        } else if self.reached(toward_positive) {
+            self.swap_plastic(3, self.branch_plastic());
+            if toward_positive {
+                self.t.branch = 1;
+                self.rule1(res);
+            } else {
+                self.t.branch = 2;
+                self.rule2(res);
+            }
+            res
+        } else {
+            self.along(3);
+            res
+        }
+    }
+
+    /// Rules 8 (`toward_positive`) and 7: the first transition branches.
+    fn first_transition(&mut self, toward_positive: bool, mut res: i32) -> i32 {
+        if self.reverses(toward_positive) {
+            let target = self.t.memory[4].ea;
+            res += self.branch_to(self.t.branch - 2, target, !toward_positive);
+            self.t.re = self.t.curve.ea;
+            self.t.plastic[5] = 0.0;
+            self.t.branch = if toward_positive { 10 } else { 9 };
+            self.second_transition(!toward_positive, res);
+        } else if self.reached(toward_positive) {
+            let res = self.rejoin_first(!toward_positive, res);
+            if toward_positive {
+                self.t.branch = 4;
+                self.rule4(res);
+            } else {
+                self.t.branch = 3;
+                self.rule3(res);
+            }
+            return res;
+        } else {
+            self.along(4);
+        }
+        res
+    }
+
+    /// Rules 9 (`toward_positive`: branches 9, 13, 17) and 10 (10, 14, 18): the second
+    /// transition branches.
+    fn second_transition(&mut self, toward_positive: bool, mut res: i32) -> i32 {
+        if self.reverses(toward_positive) {
             if self.t.branch + 4 <= LAST_RULE {
                 self.t.re = self.t.curve.ea;
             }
-            res += self.branch_to(self.t.branch - 2, self.t.re, false);
+            res += self.branch_to(self.t.branch - 2, self.t.re, !toward_positive);
             self.t.branch += 2;
             self.t.plastic[slot(self.t.branch)] = 0.0;
-            self.rule11(res);
-        } else if self.t.strain - self.t.curve.eb >= -ZERO_TOL {
-            self.resume_outer(true, res);
+            self.third_transition(!toward_positive, res);
+        } else if self.reached(toward_positive) {
+            self.swap_plastic(slot(self.t.branch), self.branch_plastic());
+            self.t.branch -= 4;
+            self.past(self.t.branch);
+            match (toward_positive, self.t.branch) {
+                (true, 5) => self.returning(true, res),
+                (false, 6) => self.returning(false, res),
+                _ => self.second_transition(toward_positive, res),
+            };
         } else {
-            self.on_curve();
-            let c = self.t.curve;
-            let k = slot(self.t.branch);
-            self.replace_plastic(k, self.t.strain - c.ea, self.t.stress - c.fa);
+            self.along(slot(self.t.branch));
         }
         res
     }
 
-    /// Second transition branch toward compression (branches 10, 14, 18).
-    fn rule10(&mut self, mut res: i32) -> i32 {
-        if self.up() {
-            if self.t.branch + 4 <= LAST_RULE {
-                self.t.re = self.t.curve.ea;
+    /// Rules 12 (`toward_positive`: branches 12, 16, 20) and 11 (11, 15, 19): the third
+    /// transition branches; past the last rule they wrap two levels back.
+    fn third_transition(&mut self, toward_positive: bool, mut res: i32) -> i32 {
+        if self.reverses(toward_positive) {
+            let mut eb = self.t.curve.ea;
+            let past = if self.t.branch + 2 > LAST_RULE {
+                eb = self.t.memory[slot(self.t.branch) - 2].ea;
+                self.t.branch - 6
+            } else {
+                self.t.branch - 2
+            };
+            res += self.branch_to(past, eb, !toward_positive);
+            if self.t.branch + 2 > LAST_RULE {
+                self.t.branch -= 2;
+            } else {
+                self.t.branch += 2;
             }
-            res += self.branch_to(self.t.branch - 2, self.t.re, true);
-            self.t.branch += 2;
             self.t.plastic[slot(self.t.branch)] = 0.0;
-            self.rule12(res);
-        } else if self.t.strain - self.t.curve.eb <= ZERO_TOL {
-            self.resume_outer(false, res);
+            self.second_transition(!toward_positive, res);
+        } else if self.reached(toward_positive) {
+            self.swap_plastic(slot(self.t.branch) - 2, self.branch_plastic());
+            self.t.branch -= 4;
+            self.past(self.t.branch);
+            match (toward_positive, self.t.branch) {
+                (true, 8) => self.first_transition(true, res),
+                (false, 7) => self.first_transition(false, res),
+                _ => self.third_transition(toward_positive, res),
+            };
         } else {
-            self.on_curve();
-            let c = self.t.curve;
-            let k = slot(self.t.branch);
-            self.replace_plastic(k, c.ea - self.t.strain, c.fa - self.t.stress);
-        }
-        res
-    }
-
-    /// Rules 11 and 12 on reversal: the target and remembered branch (wrapping at the last
-    /// rule), then the new branch.
-    fn reverse_third(&mut self, toward_positive: bool) -> i32 {
-        let mut eb = self.t.curve.ea;
-        let past = if self.t.branch + 2 > LAST_RULE {
-            eb = self.t.memory[slot(self.t.branch) - 2].ea;
-            self.t.branch - 6
-        } else {
-            self.t.branch - 2
-        };
-        let res = self.branch_to(past, eb, toward_positive);
-        if self.t.branch + 2 > LAST_RULE {
-            self.t.branch -= 2;
-        } else {
-            self.t.branch += 2;
-        }
-        self.t.plastic[slot(self.t.branch)] = 0.0;
-        res
-    }
-
-    /// Rules 11 and 12 reaching their target: the branch two levels up resumes.
-    fn resume_third(&mut self, toward_positive: bool, res: i32) {
-        let c = self.t.curve;
-        let k = slot(self.t.branch) - 2;
-        let p = if toward_positive {
-            self.m.plastic_strain(c.eb - c.ea, c.fb - c.fa)
-        } else {
-            self.m.plastic_strain(c.ea - c.eb, c.fa - c.fb)
-        };
-        self.swap_plastic(k, p);
-        self.t.branch -= 4;
-        self.past(self.t.branch);
-        match (toward_positive, self.t.branch) {
-            (true, 8) => self.rule8(res),
-            (true, _) => self.rule12(res),
-            (false, 7) => self.rule7(res),
-            (false, _) => self.rule11(res),
-        };
-    }
-
-    /// Third transition branch toward compression (branches 11, 15, 19).
-    fn rule11(&mut self, mut res: i32) -> i32 {
-        if self.up() {
-            res += self.reverse_third(true);
-            self.rule9(res);
-        } else if self.t.strain - self.t.curve.eb <= ZERO_TOL {
-            self.resume_third(false, res);
-        } else {
-            self.on_curve();
-            let c = self.t.curve;
-            let k = slot(self.t.branch);
-            self.replace_plastic(k, c.ea - self.t.strain, c.fa - self.t.stress);
-        }
-        res
-    }
-
-    /// Third transition branch toward tension (branches 12, 16, 20).
-    fn rule12(&mut self, mut res: i32) -> i32 {
-        if self.down() {
-            res += self.reverse_third(false);
-            self.rule10(res);
-        } else if self.t.strain - self.t.curve.eb >= -ZERO_TOL {
-            self.resume_third(true, res);
-        } else {
-            self.on_curve();
-            let c = self.t.curve;
-            let k = slot(self.t.branch);
-            self.replace_plastic(k, self.t.strain - c.ea, self.t.stress - c.fa);
+            self.along(slot(self.t.branch));
         }
         res
     }
