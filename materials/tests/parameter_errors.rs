@@ -369,7 +369,7 @@ fn opensees_bouc_wen_rejects_bad_parameters() {
         "deltaA",
     );
     named(
-        BoucWen::opensees_degrading(0.1, 100.0, 1.0, 0.5, 0.5, 1.0, [0.0; 3], 0.0, 20),
+        BoucWen::opensees_degrading(0.1, 100.0, 1.0, 0.5, 0.5, 1.0, [0.0; 3], -1e-8, 20),
         "BoucWen",
         "tol",
     );

@@ -150,7 +150,7 @@ impl BoucWen {
 
     /// OpenSees `uniaxialMaterial BoucWen alpha ko n gamma beta Ao deltaA deltaNu deltaEta
     /// tol maxNumIter`: the degrading form (`delta` = `[deltaA, deltaNu, deltaEta]`), solved by
-    /// OpenSees's Newton iteration with tolerance `tol > 0` on the correction of `z` and at most
+    /// OpenSees's Newton iteration with tolerance `tol >= 0` on the correction of `z` and at most
     /// `max_iter >= 1` iterations.
     #[allow(clippy::too_many_arguments)]
     pub fn opensees_degrading(
@@ -168,7 +168,7 @@ impl BoucWen {
         for (v, name) in delta.iter().zip(["deltaA", "deltaNu", "deltaEta"]) {
             finite(NAME, name, *v)?;
         }
-        let tol = positive(NAME, "tol", tol)?;
+        let tol = non_negative(NAME, "tol", tol)?;
         if max_iter == 0 {
             return Err(crate::validate::invalid(
                 NAME,
