@@ -460,7 +460,9 @@ impl Pinching4 {
         (e, f)
     }
 
-    /// The unloading/reloading path toward the positive side (OpenSees's `getState4`).
+    /// The unloading/reloading path toward the positive side (OpenSees's `getState4`). Not
+    /// the exact mirror of [`Self::path3`]: OpenSees adds the `uForceP == 0` case, orders the
+    /// fallbacks differently and places the straight path's points from point 0 on both sides.
     fn path4(&self, t: &State, k_unload: f64) -> Path {
         let p = &self.pos;
         let (mut e, mut f) = ([t.low.0, 0.0, 0.0, t.high.0], [t.low.1, 0.0, 0.0, t.high.1]);
