@@ -642,8 +642,8 @@ fn on_path((e, f): &Path, u: f64) -> (f64, f64) {
         (f[i] + (u - e[i]) * k, k)
     };
     let mut found = (0.0, 0.0);
-    for i in 0..3 {
-        if u >= e[i] {
+    for (i, &ei) in e.iter().enumerate().take(3) {
+        if u >= ei {
             found = segment(i);
         }
     }
@@ -690,7 +690,7 @@ impl UniaxialMaterial for Pinching4 {
         let elastic_energy = 0.5 * stress / k_el * stress;
         t.energy = c.energy + 0.5 * (stress + c.stress) * du;
         self.update_damage(&mut t, &c, strain, du, elastic_energy);
-        t.step = if du > ZERO_STEP || du < -ZERO_STEP {
+        t.step = if !(-ZERO_STEP..=ZERO_STEP).contains(&du) {
             du
         } else {
             self.revert_step

@@ -102,14 +102,14 @@ struct State {
     /// Dhakal-Maekawa's back stress (`BackStress`).
     back_stress: f64,
     failed: bool,
-    /// Engineering strain (the input).
-    eps: f64,
+    /// Engineering strain (the input), stress and tangent, with buckling and fatigue.
     strain: f64,
     stress: f64,
     tangent: f64,
-    /// Engineering stress and tangent, with buckling and fatigue.
-    out_stress: f64,
-    out_tangent: f64,
+    /// Natural strain, stress and tangent of the unbuckled bar.
+    nat_strain: f64,
+    nat_stress: f64,
+    nat_tangent: f64,
 }
 
 /// The OpenSees `ReinforcingSteel` material: `uniaxialMaterial ReinforcingSteel fy fu Es Esh
@@ -353,11 +353,11 @@ impl ReinforcingSteel {
     /// strength is spent.
     fn finish(&self, t: &mut State) {
         if t.failed {
-            (t.out_stress, t.out_tangent) = (0.0, 0.0);
+            (t.stress, t.tangent) = (0.0, 0.0);
             return;
         }
         let bar = &self.bar;
-        let s = t.strain;
+        let s = t.nat_strain;
         if let Buckling::Dhakal { slenderness, .. } = self.buckling {
             let e_cross = t.emax - t.backbone.fsup() / bar.esp;
             let probes = [s, s + BUCKLE_H, s - BUCKLE_H];
@@ -375,22 +375,22 @@ impl ReinforcingSteel {
         if sf < 0.0 {
             t.failed = true;
             t.branch = -1;
-            (t.out_stress, t.out_tangent) = (0.0, 0.0);
+            (t.stress, t.tangent) = (0.0, 0.0);
             return;
         }
-        let stress = self.buckled(t, s, t.stress);
+        let stress = self.buckled(t, s, t.nat_stress);
         let tangent = match self.buckling {
-            Buckling::None => t.tangent,
+            Buckling::None => t.nat_tangent,
             _ => {
-                t.tangent
-                    + (self.buckled(t, s + BUCKLE_H, t.stress)
-                        - self.buckled(t, s - BUCKLE_H, t.stress))
+                t.nat_tangent
+                    + (self.buckled(t, s + BUCKLE_H, t.nat_stress)
+                        - self.buckled(t, s - BUCKLE_H, t.nat_stress))
                         / 0.0001
             }
         };
         let x = s.exp();
-        t.out_stress = stress * sf / x;
-        t.out_tangent = (tangent - t.stress) * sf / (x * x);
+        t.stress = stress * sf / x;
+        t.tangent = (tangent - t.nat_stress) * sf / (x * x);
     }
 }
 
@@ -413,12 +413,12 @@ fn virgin(bar: &Bar) -> State {
         re: 0.0,
         back_stress: 0.0,
         failed: false,
-        eps: 0.0,
         strain: 0.0,
         stress: 0.0,
         tangent: bar.esp,
-        out_stress: 0.0,
-        out_tangent: bar.esp,
+        nat_strain: 0.0,
+        nat_stress: 0.0,
+        nat_tangent: bar.esp,
     }
 }
 
@@ -441,23 +441,23 @@ impl UniaxialMaterial for ReinforcingSteel {
         if t.branch > 2 {
             t.curve = t.memory[slot(t.branch)];
         }
-        t.eps = strain;
-        t.strain = (1.0 + strain).ln();
+        t.strain = strain;
+        t.nat_strain = (1.0 + strain).ln();
         let mut status = 0;
-        if t.strain != c.strain {
+        if t.nat_strain != c.nat_strain {
             if t.branch == 0 {
-                if t.strain > 0.0 {
+                if t.nat_strain > 0.0 {
                     t.branch = 1;
                 }
-                if t.strain < 0.0 {
+                if t.nat_strain < 0.0 {
                     t.branch = 2;
                 }
             }
             status = Trial {
                 m: self,
                 t: &mut t,
-                c_strain: c.strain,
-                c_stress: c.stress,
+                c_strain: c.nat_strain,
+                c_stress: c.nat_stress,
             }
             .drive();
         }
@@ -474,13 +474,13 @@ impl UniaxialMaterial for ReinforcingSteel {
     }
 
     fn strain(&self) -> f64 {
-        self.state.trial().eps
+        self.state.trial().strain
     }
     fn stress(&self) -> f64 {
-        self.state.trial().out_stress
+        self.state.trial().stress
     }
     fn tangent(&self) -> f64 {
-        self.state.trial().out_tangent
+        self.state.trial().tangent
     }
     /// OpenSees's `getInitialTangent`: the natural elastic modulus `fyp / eyp`.
     fn initial_tangent(&self) -> f64 {

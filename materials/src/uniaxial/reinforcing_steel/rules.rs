@@ -118,21 +118,21 @@ impl Trial<'_> {
     }
 
     fn on_curve(&mut self) {
-        let e = self.t.strain;
-        self.t.stress = self.t.curve.stress(e);
-        self.t.tangent = self.t.curve.tangent(e);
+        let e = self.t.nat_strain;
+        self.t.nat_stress = self.t.curve.stress(e);
+        self.t.nat_tangent = self.t.curve.tangent(e);
     }
 
     fn on_backbone(&mut self, e: f64) {
-        self.t.stress = self.bf(e);
-        self.t.tangent = self.be(e);
+        self.t.nat_stress = self.bf(e);
+        self.t.nat_tangent = self.be(e);
     }
 
     fn up(&self) -> bool {
-        self.t.strain - self.c_strain > 0.0
+        self.t.nat_strain - self.c_strain > 0.0
     }
     fn down(&self) -> bool {
-        self.t.strain - self.c_strain < 0.0
+        self.t.nat_strain - self.c_strain < 0.0
     }
 
     /// `BranchDriver`.
@@ -147,13 +147,13 @@ impl Trial<'_> {
             7 => self.first_transition(false, 0),
             8 => self.first_transition(true, 0),
             -1 => {
-                self.t.stress = 0.0;
-                self.t.tangent = self.m.bar.esp / 1.0e6;
+                self.t.nat_stress = 0.0;
+                self.t.nat_tangent = self.m.bar.esp / 1.0e6;
                 0
             }
             0 => {
-                self.t.stress = 0.0;
-                self.t.tangent = self.m.bar.esp;
+                self.t.nat_stress = 0.0;
+                self.t.nat_tangent = self.m.bar.esp;
                 0
             }
             b => match b % 4 {
@@ -168,12 +168,12 @@ impl Trial<'_> {
     /// Tension envelope.
     fn rule1(&mut self, mut res: i32) -> i32 {
         let (bar, bb) = (self.m.bar, self.t.backbone);
-        let strain = self.t.strain - self.t.eo_p;
+        let strain = self.t.nat_strain - self.t.eo_p;
         if !self.down() {
             self.on_backbone(strain);
             let (ehalf, amp) = (
-                self.t.strain - self.t.abs_min,
-                self.t.stress - self.t.memory[1].fa,
+                self.t.nat_strain - self.t.abs_min,
+                self.t.nat_stress - self.t.memory[1].fa,
             );
             self.replace_plastic(0, ehalf, amp);
             return res;
@@ -251,12 +251,12 @@ impl Trial<'_> {
     /// Compression envelope.
     fn rule2(&mut self, mut res: i32) -> i32 {
         let (bar, bb) = (self.m.bar, self.t.backbone);
-        let strain = self.t.strain - self.t.eo_n;
+        let strain = self.t.nat_strain - self.t.eo_n;
         if !self.up() {
             self.on_backbone(strain);
             let (ehalf, amp) = (
-                self.t.abs_max - self.t.strain,
-                self.t.memory[0].fa - self.t.stress,
+                self.t.abs_max - self.t.nat_strain,
+                self.t.memory[0].fa - self.t.nat_stress,
             );
             self.replace_plastic(1, ehalf, amp);
             return res;
@@ -354,15 +354,15 @@ impl Trial<'_> {
             self.t.plastic[3] = 0.0;
             self.t.branch = 5;
             self.returning(true, res);
-        } else if self.t.strain - self.t.curve.eb <= ZERO_TOL {
+        } else if self.t.nat_strain - self.t.curve.eb <= ZERO_TOL {
             self.t.plastic[1] = self.t.plastic[2];
             self.t.branch = 2;
             self.rule2(res);
         } else {
             self.on_curve();
             let (ehalf, amp) = (
-                self.t.abs_max - self.t.strain,
-                self.t.curve.fa - self.t.stress,
+                self.t.abs_max - self.t.nat_strain,
+                self.t.curve.fa - self.t.nat_stress,
             );
             self.replace_plastic(2, ehalf, amp);
         }
@@ -398,15 +398,15 @@ impl Trial<'_> {
             self.t.plastic[3] = 0.0;
             self.t.branch = 6;
             self.returning(false, res);
-        } else if self.t.strain - self.t.curve.eb >= -ZERO_TOL {
+        } else if self.t.nat_strain - self.t.curve.eb >= -ZERO_TOL {
             self.t.plastic[0] = self.t.plastic[2];
             self.t.branch = 1;
             self.rule1(res);
         } else {
             self.on_curve();
             let (ehalf, amp) = (
-                self.t.strain - self.t.abs_min,
-                self.t.stress - self.t.curve.fa,
+                self.t.nat_strain - self.t.abs_min,
+                self.t.nat_stress - self.t.curve.fa,
             );
             self.replace_plastic(2, ehalf, amp);
         }
@@ -547,7 +547,7 @@ impl Trial<'_> {
 
     /// Whether the trial strain reached the end `eb` of the branch heading `toward_positive`.
     fn reached(&self, toward_positive: bool) -> bool {
-        let d = self.t.strain - self.t.curve.eb;
+        let d = self.t.nat_strain - self.t.curve.eb;
         if toward_positive {
             d >= -ZERO_TOL
         } else {
@@ -559,7 +559,7 @@ impl Trial<'_> {
     fn along(&mut self, k: usize) {
         self.on_curve();
         let c = self.t.curve;
-        self.replace_plastic(k, self.t.strain - c.ea, self.t.stress - c.fa);
+        self.replace_plastic(k, self.t.nat_strain - c.ea, self.t.nat_stress - c.fa);
     }
 
     /// The plastic strain of the whole current branch (`getPlasticStrain(eb - ea, fb - fa)`;
