@@ -296,6 +296,14 @@ impl Element for ElasticBeamColumn {
         self.transf.initial_global_stiffness(&self.kb[..nb * nb], k);
     }
 
+    fn constant_tangent(&self) -> bool {
+        self.transf.is_linear()
+    }
+
+    fn symmetric_tangent(&self) -> bool {
+        self.transf.symmetric_tangent()
+    }
+
     fn has_mass(&self) -> bool {
         self.has_mass
     }

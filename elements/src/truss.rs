@@ -204,6 +204,13 @@ impl Element for Truss {
     fn rayleigh_damping(&self) -> bool {
         self.rayleigh
     }
+    fn constant_tangent(&self) -> bool {
+        self.geometry == TrussGeometry::Linear && self.material.constant_tangent()
+    }
+    /// The corotational truss's rate term `n (P dv)^T` is not symmetric.
+    fn symmetric_tangent(&self) -> bool {
+        self.geometry == TrussGeometry::Linear
+    }
     fn type_name(&self) -> &'static str {
         name(self.geometry)
     }

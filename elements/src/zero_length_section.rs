@@ -173,6 +173,10 @@ impl Element for ZeroLengthSection {
     fn rayleigh_damping(&self) -> bool {
         self.rayleigh
     }
+    /// `T^T k_s T` with the symmetric section tangent of every built-in section.
+    fn symmetric_tangent(&self) -> bool {
+        true
+    }
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -8,6 +8,7 @@ use crate::error::AnalysisError;
 use crate::integrator::{Integrator, StepState, SystemOps};
 use crate::linear::{LinearSolver, SolveError};
 use crate::numbering::Numberer;
+use crate::rayleigh::Rayleigh;
 use crate::recorder::Recorder;
 use crate::tags::NodeTag;
 
@@ -89,7 +90,7 @@ pub struct Analysis {
     st: StepState,
     values: Vec<f64>,
     residual: Vec<f64>,
-    factored: Option<(f64, bool)>,
+    factored: Option<FactorKey>,
     target_time: f64,
     parallel_threshold: Option<usize>,
 }
@@ -112,7 +113,17 @@ struct View<'a> {
     st: &'a mut StepState,
     integrator: &'a mut dyn Integrator,
     values: &'a mut Vec<f64>,
-    factored: &'a mut Option<(f64, bool)>,
+    factored: &'a mut Option<FactorKey>,
+}
+
+/// What a reused factorization of a constant tangent depends on: the step size (through
+/// the integrator's coefficients), whether it is the initial stiffness, and the Rayleigh
+/// coefficients (the `rayleigh` command may change them between `analyze` calls).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FactorKey {
+    dt: f64,
+    initial_stiffness: bool,
+    rayleigh: Option<Rayleigh>,
 }
 
 fn solver_error(asm: &Assembler, domain: &Domain, time: f64, e: SolveError) -> AnalysisError {
@@ -194,8 +205,19 @@ impl NonlinearSystem for View<'_> {
     fn form_tangent(&mut self, initial: bool) -> Result<(), AnalysisError> {
         let mut coef: TangentCoefficients = self.integrator.coefficients(self.st);
         coef.initial_stiffness |= initial;
-        let constant = self.integrator.is_explicit() || coef.initial_stiffness;
-        if constant && *self.factored == Some((self.st.dt, coef.initial_stiffness)) {
+        // the matrix cannot have changed since the last factorization when the integrator
+        // asks for the initial stiffness or is explicit, or when every element has a
+        // constant tangent (a linear model): the factors are reused, as with OpenSees's
+        // `algorithm Linear`
+        let constant = self.integrator.is_explicit()
+            || coef.initial_stiffness
+            || self.ops.asm.constant_tangent();
+        let key = FactorKey {
+            dt: self.st.dt,
+            initial_stiffness: coef.initial_stiffness,
+            rayleigh: self.ops.domain.rayleigh,
+        };
+        if constant && *self.factored == Some(key) {
             return Ok(());
         }
         let Ops {
@@ -208,7 +230,7 @@ impl NonlinearSystem for View<'_> {
         solver
             .factor(self.values)
             .map_err(|e| solver_error(asm, domain, *time, e))?;
-        *self.factored = constant.then_some((self.st.dt, coef.initial_stiffness));
+        *self.factored = constant.then_some(key);
         Ok(())
     }
     fn solve(&mut self, b: &mut [f64]) -> Result<(), AnalysisError> {
@@ -279,6 +301,7 @@ impl Analysis {
         if let Some(threshold) = self.parallel_threshold {
             asm.set_parallel_threshold(threshold);
         }
+        self.setup.solver.set_symmetric(asm.symmetric_tangent());
         self.setup
             .solver
             .analyze(&asm.pattern)

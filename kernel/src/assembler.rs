@@ -53,6 +53,8 @@ struct ElementWork {
     k_comm: Option<Mat<f64>>,
     /// Whether the domain's Rayleigh damping acts on the element ([`Element::rayleigh_damping`]).
     rayleigh: bool,
+    /// The element's tangent is always `k_init` ([`Element::constant_tangent`]).
+    constant: bool,
     /// (local row * n + col, global slot, coefficient)
     scatter: Vec<(u32, u32, f64)>,
 }
@@ -90,6 +92,10 @@ pub struct Assembler {
     prescribed: [Vec<f64>; 3],
     /// Sum of the elements' [`Element::state_cost`].
     state_cost: usize,
+    /// Every element has a constant tangent ([`Element::constant_tangent`]).
+    constant_tangent: bool,
+    /// Every element has a symmetric tangent ([`Element::symmetric_tangent`]).
+    symmetric_tangent: bool,
     parallel_threshold: usize,
     version: u64,
 }
@@ -191,6 +197,8 @@ impl Assembler {
             product_out: vec![0.0; ndofs],
             prescribed: std::array::from_fn(|_| vec![0.0; domain.sps.len()]),
             state_cost: domain.elements.iter().map(|e| e.state_cost()).sum(),
+            constant_tangent: domain.elements.iter().all(|e| e.constant_tangent()),
+            symmetric_tangent: domain.elements.iter().all(|e| e.symmetric_tangent()),
             parallel_threshold: 64,
             version: domain.version(),
             dofs,
@@ -237,8 +245,21 @@ impl Assembler {
             k_init: Some(k_init),
             k_comm: None,
             rayleigh: e.rayleigh_damping(),
+            constant: e.constant_tangent(),
             scatter,
         }
+    }
+
+    /// Whether every element's tangent, damping and mass are constant: the assembled
+    /// matrices of one step size never change.
+    pub fn constant_tangent(&self) -> bool {
+        self.constant_tangent
+    }
+
+    /// Whether every element's tangent and damping are symmetric: so are the assembled
+    /// matrices (constraints by transformation and penalty keep the symmetry).
+    pub fn symmetric_tangent(&self) -> bool {
+        self.symmetric_tangent
     }
 
     /// The domain version this assembler was built for.
@@ -311,9 +332,16 @@ impl Assembler {
                     add_mat_vec(m, &w.v, rayleigh.alpha_m, &mut w.force);
                 }
                 if rayleigh.beta_k != 0.0 {
-                    zero(&mut w.scratch);
-                    e.tangent(w.scratch.as_mut());
-                    add_mat_vec(&w.scratch, &w.v, rayleigh.beta_k, &mut w.force);
+                    // a constant tangent is the cached initial stiffness
+                    let k = match &w.k_init {
+                        Some(k) if w.constant => k,
+                        _ => {
+                            zero(&mut w.scratch);
+                            e.tangent(w.scratch.as_mut());
+                            &w.scratch
+                        }
+                    };
+                    add_mat_vec(k, &w.v, rayleigh.beta_k, &mut w.force);
                 }
                 if rayleigh.beta_k_init != 0.0 {
                     if let Some(k) = &w.k_init {
@@ -593,16 +621,30 @@ impl Assembler {
     }
 }
 
+/// `y += s (m x)`. The products are summed column by column (contiguous in the
+/// column-major `m`) into one accumulator per row, in the order `j = 0, 1, ...` of a
+/// row-wise dot product, so the result is the same to the last bit.
 fn add_mat_vec(m: &Mat<f64>, x: &[f64], s: f64, y: &mut [f64]) {
     if s == 0.0 {
         return;
     }
-    for (i, yi) in y.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for (j, &xj) in x.iter().enumerate() {
-            acc += m[(i, j)] * xj;
+    const STACK: usize = 24;
+    let n = y.len();
+    let mut heap = Vec::new();
+    let mut stack = [0.0; STACK];
+    let acc = if n <= STACK {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, 0.0);
+        &mut heap[..]
+    };
+    for (j, &xj) in x.iter().enumerate() {
+        for (a, &mij) in acc.iter_mut().zip(m.col_as_slice(j)) {
+            *a += mij * xj;
         }
-        *yi += s * acc;
+    }
+    for (yi, a) in y.iter_mut().zip(acc.iter()) {
+        *yi += s * a;
     }
 }
 

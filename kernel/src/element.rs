@@ -70,6 +70,22 @@ pub trait Element: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn state_cost(&self) -> usize {
         1
     }
+    /// Whether the tangent, damping and mass matrices are the same at every trial state
+    /// (a linear elastic element on a linear transformation; default false). When every
+    /// element of a model says so, the analysis factors the system once per step size and
+    /// reuses the factors in every iteration and step, as OpenSees's `algorithm Linear`
+    /// does, but without the user having to choose it.
+    fn constant_tangent(&self) -> bool {
+        false
+    }
+    /// Whether [`Element::tangent`], [`Element::initial_stiffness`] and
+    /// [`Element::damping`] are symmetric matrices at every trial state (default false).
+    /// When every element of a model says so, a general `system` (`UmfPack`,
+    /// `BandGeneral`, `FullGeneral`, ...) factors with `L D L^T` instead of LU: half the
+    /// storage and about half the work, and the same solution to rounding.
+    fn symmetric_tangent(&self) -> bool {
+        false
+    }
     /// State determination at the trial state.
     fn update(&mut self, trial: &ElementTrial<'_>) -> Result<(), ElementError>;
     /// Resisting force at the trial state (global coordinates).

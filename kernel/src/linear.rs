@@ -98,6 +98,11 @@ pub enum SolveError {
 pub trait LinearSolver: Send {
     /// Name for logs.
     fn name(&self) -> &'static str;
+    /// Told before [`LinearSolver::analyze`] whether every matrix the analysis will factor
+    /// is symmetric, because every element declares a symmetric tangent
+    /// ([`crate::Element::symmetric_tangent`]). A general solver may then factor with
+    /// `L D L^T`; the default ignores it.
+    fn set_symmetric(&mut self, _symmetric: bool) {}
     /// Symbolic analysis (ordering, elimination tree) of the pattern; called once per analysis.
     fn analyze(&mut self, pattern: &SparsityPattern) -> Result<(), SolveError>;
     /// Numeric factorization of the values (in pattern order). Symmetric solvers read only the

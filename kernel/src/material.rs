@@ -78,6 +78,12 @@ pub trait UniaxialMaterial: Send + Sync + dyn_clone::DynClone + std::fmt::Debug 
     }
     /// Tangent of the virgin material.
     fn initial_tangent(&self) -> f64;
+    /// Whether [`UniaxialMaterial::tangent`] and [`UniaxialMaterial::rate_tangent`] are the
+    /// same at every trial state (linear elastic or linear viscous; default false). Elements
+    /// built only of such materials report [`crate::Element::constant_tangent`].
+    fn constant_tangent(&self) -> bool {
+        false
+    }
     /// Accepts the trial state.
     fn commit(&mut self);
     /// Returns the trial state to the last committed state.

@@ -48,7 +48,7 @@ pub mod prelude {
     pub use seisfe_models::excitation::{ground_acceleration_series, uniform_excitation};
     pub use seisfe_motions::{read_record, Excitation, GroundMotion, G};
     pub use seisfe_solvers::linear::{
-        default_solver, DenseCholesky, DenseLu, SparseCholesky, SparseLu,
+        default_solver, DenseCholesky, DenseLu, SparseCholesky, SparseLu, Storage, SymmetryAware,
     };
     pub use seisfe_solvers::setup::OpenSeesDefaults;
     pub use seisfe_solvers::{

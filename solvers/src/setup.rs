@@ -13,7 +13,7 @@
 //! # Ok::<(), seisfe_kernel::AnalysisError>(())
 //! ```
 
-use crate::linear::default_solver;
+use crate::linear::{Storage, SymmetryAware};
 use crate::{LoadControl, Newmark, Newton, NormTest};
 use seisfe_kernel::{AnalysisError, AnalysisSetup};
 
@@ -22,11 +22,13 @@ pub const DEFAULT_TEST: (f64, usize) = (1e-6, 25);
 
 /// [`AnalysisSetup`] with OpenSees's defaults; change any part with its `with_*` method.
 pub trait OpenSeesDefaults: Sized {
-    /// `analysis Transient` on `neq` equations: Newmark average acceleration
+    /// `analysis Transient` (`neq` is not needed any more: the solver chooses dense or sparse
+    /// storage when it sees the model): Newmark average acceleration
     /// (`integrator Newmark 0.5 0.25`), Newton, `NormUnbalance 1e-6 25`, RCM numbering, no
     /// fallback algorithms and the default fallback policy. The system is
-    /// [`default_solver`]`(neq, false)` (LU, dense or sparse by size) where OpenSees defaults
-    /// to ProfileSPD: LU also solves the non-symmetric tangents of dampers and P-Delta.
+    /// [`SymmetryAware`] (dense or sparse by size) where OpenSees defaults to ProfileSPD:
+    /// `L D L^T` when every element declares a symmetric tangent, LU otherwise (the
+    /// non-symmetric tangents of dampers and rocking interfaces).
     fn transient(neq: usize) -> Self;
     /// `analysis Static` with `integrator LoadControl d_lambda` (OpenSees's default is
     /// `LoadControl 1.0`); the rest as [`OpenSeesDefaults::transient`].
@@ -34,13 +36,13 @@ pub trait OpenSeesDefaults: Sized {
 }
 
 impl OpenSeesDefaults for AnalysisSetup {
-    fn transient(neq: usize) -> Self {
+    fn transient(_neq: usize) -> Self {
         let (tol, iter) = DEFAULT_TEST;
         AnalysisSetup::new(
             Box::new(Newmark::average_acceleration()),
             Box::new(Newton::default()),
             Box::new(NormTest::norm_unbalance(tol, iter).expect("the default test is valid")),
-            default_solver(neq, false),
+            Box::new(SymmetryAware::new(Storage::BySize)),
         )
     }
 

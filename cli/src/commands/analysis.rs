@@ -11,7 +11,7 @@ use seisfe::kernel::{
     FallbackPolicy, Integrator, LinearSolver, NodeTag, Numberer,
 };
 use seisfe::solvers::eigen::{DenseGeneralizedEigen, SparseShiftInvertLanczos};
-use seisfe::solvers::linear::{DenseCholesky, DenseLu, SparseCholesky, SparseLu};
+use seisfe::solvers::linear::{DenseCholesky, SparseCholesky, Storage, SymmetryAware};
 use seisfe::solvers::{
     AlphaOs, Broyden, CentralDifference, DisplacementControl, GeneralizedAlpha, Hht, KrylovNewton,
     LinearAlgorithm, LoadControl, ModifiedNewton, Newmark, Newton, NewtonLineSearch, NormTest,
@@ -222,13 +222,14 @@ fn solver(s: &mut Session, words: &[String]) -> Result<Box<dyn LinearSolver>, Cl
     let mut a = Args::new("system", words.to_vec());
     let name = a.word("type")?;
     let (label, solver): (&str, Box<dyn LinearSolver>) = match name.as_str() {
-        "FullGeneral" => ("DenseLu", Box::new(DenseLu::new())),
+        "FullGeneral" => ("DenseLu", Box::new(SymmetryAware::new(Storage::Dense))),
         "BandSPD" | "ProfileSPD" | "SparseSPD" | "SparseSYM" => {
             ("SparseCholesky", Box::new(SparseCholesky::new()))
         }
         "BandGeneral" | "SparseGeneral" | "SparseGEN" | "UmfPack" | "Umfpack" | "SuperLU"
-        | "Mumps" | "PFEM" => ("SparseLu", Box::new(SparseLu::new())),
-        "Diagonal" | "MPIDiagonal" => ("SparseLu", Box::new(SparseLu::new())),
+        | "Mumps" | "PFEM" | "Diagonal" | "MPIDiagonal" => {
+            ("SparseLu", Box::new(SymmetryAware::new(Storage::BySize)))
+        }
         "FullSPD" => ("DenseCholesky", Box::new(DenseCholesky::new())),
         other => {
             return Err(CliError::input(

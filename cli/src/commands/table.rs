@@ -221,7 +221,7 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "system",
-        usage: "`FullGeneral` -> DenseLu; `BandGeneral SparseGeneral SparseGEN UmfPack SuperLU Mumps Diagonal` -> SparseLu; `BandSPD ProfileSPD SparseSPD SparseSYM` -> SparseCholesky; `FullSPD` -> DenseCholesky (the mapping is said once on stderr)",
+        usage: "`FullGeneral` -> DenseLu; `BandGeneral SparseGeneral SparseGEN UmfPack SuperLU Mumps Diagonal` -> LU (dense below 200 equations, sparse from there), both factoring with L D L^T when every element declares a symmetric tangent; `BandSPD ProfileSPD SparseSPD SparseSYM` -> SparseCholesky; `FullSPD` -> DenseCholesky (the mapping is said once on stderr)",
         not_yet: "",
         block: false,
         run: |s, a| analysis::strategy_command(s, a, "system"),

@@ -174,6 +174,12 @@ impl Element for DispBeamColumn {
         NAME
     }
 
+    /// Symmetric when the transformation's is: every built-in section has a symmetric
+    /// tangent.
+    fn symmetric_tangent(&self) -> bool {
+        self.frame.transf.symmetric_tangent()
+    }
+
     fn nodes(&self) -> &[NodeIdx] {
         &self.frame.nodes
     }

@@ -48,6 +48,13 @@ macro_rules! delegate_element {
             fn rayleigh_damping(&self) -> bool {
                 self.core.rayleigh
             }
+            fn constant_tangent(&self) -> bool {
+                self.core.constant()
+            }
+            /// `sum_i k_i t_i t_i^T` is symmetric for any material tangents.
+            fn symmetric_tangent(&self) -> bool {
+                true
+            }
             fn has_damping(&self) -> bool {
                 self.core.rate_dependent()
             }

@@ -90,6 +90,12 @@ impl SpringSet {
         }
     }
 
+    /// Whether every material has a constant tangent and rate tangent
+    /// ([`UniaxialMaterial::constant_tangent`]): then so has the element.
+    pub fn constant(&self) -> bool {
+        self.materials.iter().all(|m| m.constant_tangent())
+    }
+
     /// Whether any material has a non-zero rate tangent at the trial state.
     pub fn rate_dependent(&self) -> bool {
         self.materials.iter().any(|m| m.rate_tangent() != 0.0)

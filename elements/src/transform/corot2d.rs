@@ -110,6 +110,12 @@ impl CoordTransform for CorotTransf2d {
         "Corotational"
     }
 
+    /// `B^T kb B + sum_i q_i d^2 v_i / du^2`: the second derivatives of the basic
+    /// deformations form symmetric Hessians.
+    fn symmetric_tangent(&self) -> bool {
+        true
+    }
+
     fn ndf(&self) -> usize {
         3
     }

@@ -51,6 +51,15 @@ pub trait CoordTransform: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     /// Rotates global end forces `f` into the element's current local axes (`local` has the
     /// same length and DOF order).
     fn local_force(&self, f: &[f64], local: &mut [f64]);
+    /// Whether the compatibility matrix is constant and there is no geometric stiffness
+    /// (`geomTransf Linear`): a constant basic stiffness then gives a constant tangent.
+    fn is_linear(&self) -> bool {
+        false
+    }
+    /// Whether the global tangent is symmetric whenever the basic stiffness is.
+    fn symmetric_tangent(&self) -> bool {
+        false
+    }
     /// Accepts the trial state. The basic deformations are unchanged; the derivatives may be
     /// re-expressed relative to the new reference (3D corotational), so an element
     /// recomputes its forces after committing.

@@ -145,6 +145,15 @@ impl<const NB: usize, const ND: usize> SmallTransf<NB, ND> {
 }
 
 impl<const NB: usize, const ND: usize> CoordTransform for SmallTransf<NB, ND> {
+    fn is_linear(&self) -> bool {
+        !self.pdelta
+    }
+
+    /// `B^T kb B` plus the P-Delta geometric stiffness, which is symmetric as OpenSees's.
+    fn symmetric_tangent(&self) -> bool {
+        true
+    }
+
     fn type_name(&self) -> &'static str {
         if self.pdelta {
             "PDelta"

@@ -39,6 +39,9 @@ impl UniaxialMaterial for Elastic {
     fn type_name(&self) -> &'static str {
         NAME
     }
+    fn constant_tangent(&self) -> bool {
+        true
+    }
     fn set_trial(&mut self, strain: f64, strain_rate: f64) -> Result<(), MaterialError> {
         check_finite(NAME, &[strain, strain_rate])?;
         self.strain = strain;

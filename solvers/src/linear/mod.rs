@@ -1,7 +1,8 @@
 //! Linear-system solvers implementing [`seisfe_kernel::LinearSolver`]: dense LU and
 //! `L D L^T` for small models, sparse LU and `L D L^T` (faer, ordering and symbolic
 //! factorization once per pattern) for large ones, and [`default_solver`] choosing among
-//! them.
+//! them, and [`SymmetryAware`] (LU, or `L D L^T` when the elements declare the model
+//! symmetric) behind OpenSees's general `system` commands.
 
 mod csc;
 mod default;
@@ -12,6 +13,7 @@ mod pivot;
 pub(crate) mod random;
 mod sparse_cholesky;
 mod sparse_lu;
+mod symmetry_aware;
 mod workspace;
 
 pub use default::{default_solver, DENSE_LIMIT};
@@ -20,5 +22,6 @@ pub use dense_lu::DenseLu;
 pub use pivot::DEFAULT_PIVOT_TOLERANCE;
 pub use sparse_cholesky::SparseCholesky;
 pub use sparse_lu::SparseLu;
+pub use symmetry_aware::{Storage, SymmetryAware};
 
 pub(crate) use csc::{check_values, validate};
