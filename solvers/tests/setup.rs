@@ -3,7 +3,7 @@
 //! 0.5 0.25 or LoadControl, Newton, NormUnbalance 1e-6 25, RCM), and `with_*` replaces one
 //! part only.
 
-use seisfe_kernel::{AnalysisSetup, FallbackPolicy, Numberer};
+use seisfe_kernel::{AnalysisSetup, FallbackPolicy, Numberer, SparsityPattern};
 use seisfe_solvers::linear::DENSE_LIMIT;
 use seisfe_solvers::setup::OpenSeesDefaults;
 use seisfe_solvers::{Hht, KrylovNewton};
@@ -18,12 +18,24 @@ fn transient_defaults_are_opensees_defaults() {
     assert_eq!(s.numberer, Numberer::Rcm);
     assert!(s.fallback_algorithms.is_empty());
     assert_eq!(s.policy, FallbackPolicy::default());
-    // the default system: dense LU below DENSE_LIMIT equations, sparse LU from it on
-    assert_eq!(s.solver.name(), "DenseLu");
-    assert_eq!(
-        AnalysisSetup::transient(DENSE_LIMIT).solver.name(),
-        "SparseLu"
-    );
+    // the default system: dense below DENSE_LIMIT equations, sparse from it on, chosen
+    // when the solver sees the pattern; LU unless the model is symmetric
+    for (n, symmetric, name) in [
+        (10, false, "DenseLu"),
+        (DENSE_LIMIT, false, "SparseLu"),
+        (10, true, "DenseLu (L D L^T: symmetric model)"),
+        (DENSE_LIMIT, true, "SparseLu (L D L^T: symmetric model)"),
+    ] {
+        let mut solver = AnalysisSetup::transient(n).solver;
+        solver.set_symmetric(symmetric);
+        solver.analyze(&diagonal(n)).unwrap();
+        assert_eq!(solver.name(), name);
+    }
+}
+
+/// The pattern of an `n x n` diagonal matrix.
+fn diagonal(n: usize) -> SparsityPattern {
+    SparsityPattern::from_entries(n, (0..n).map(|i| (i, i)))
 }
 
 #[test]
