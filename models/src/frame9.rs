@@ -14,7 +14,7 @@ use seisfe_kernel::{
 };
 use seisfe_motions::{data::data_path, read_record, G};
 use seisfe_solvers::eigen::DenseGeneralizedEigen;
-use seisfe_solvers::linear::SparseLu;
+use seisfe_solvers::linear::{Storage, SymmetryAware};
 use seisfe_solvers::setup::OpenSeesDefaults;
 use seisfe_solvers::{KrylovNewton, NormTest};
 
@@ -194,7 +194,7 @@ pub fn prepare_domain(mut d: Domain, f: &Frame9, scale: f64) -> Result<Prepared,
     let mut gravity = Analysis::new(
         AnalysisSetup::load_control(d.total_dofs(), 0.1)?
             .with_test(Box::new(NormTest::norm_disp_incr(1e-10, 50)?))
-            .with_solver(Box::new(SparseLu::new())),
+            .with_solver(Box::new(SymmetryAware::new(Storage::BySize))),
     );
     gravity.analyze(&mut d, 10, 0.0, &mut [])?;
     d.load_const();

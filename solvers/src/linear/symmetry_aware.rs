@@ -3,7 +3,7 @@
 
 use seisfe_kernel::{LinearSolver, SolveError, SparsityPattern};
 
-use super::{DenseCholesky, DenseLu, SparseCholesky, SparseLu, DENSE_LIMIT};
+use super::{DenseCholesky, DenseLu, SkylineLdlt, SparseCholesky, SparseLu, DENSE_LIMIT};
 
 /// Which factorization holds the current factors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,7 +29,8 @@ pub enum Storage {
 /// says every matrix it factors is symmetric ([`LinearSolver::set_symmetric`], from the
 /// elements' [`seisfe_kernel::Element::symmetric_tangent`]). Then it factors with
 /// `L D L^T` (negative pivots accepted): the same solution to rounding with half the
-/// factor storage and about half the work. A symmetric matrix whose `L D L^T` has a zero
+/// factor storage and about half the work; small systems whose profile is at most half
+/// the dense triangle use the profile form ([`SkylineLdlt`]). A symmetric matrix whose `L D L^T` has a zero
 /// pivot without being singular (a zero diagonal that pivoting would avoid) is factored
 /// with LU instead, so the answer never depends on the shortcut; the LU solver and its
 /// symbolic analysis are then made once, on first need.
@@ -111,8 +112,15 @@ impl LinearSolver for SymmetryAware {
         self.symmetric = None;
         self.pending = Some(pattern.clone());
         if self.use_symmetric {
+            let n = pattern.n;
             let mut ldlt: Box<dyn LinearSolver> = if self.dense {
-                Box::new(DenseCholesky::indefinite())
+                // a narrow profile (RCM numbering of a frame) is cheaper than the full
+                // triangle: half of it or less is stored in profile form
+                if 2 * SkylineLdlt::profile_size(pattern) <= n * (n + 1) / 2 {
+                    Box::new(SkylineLdlt::new())
+                } else {
+                    Box::new(DenseCholesky::indefinite())
+                }
             } else {
                 Box::new(SparseCholesky::indefinite())
             };
