@@ -6,6 +6,13 @@
 //! and `GJ/L` in torsion; the basic forces are `q = kb v` with `v` the basic deformations of
 //! the transformation, and the global force and tangent come from the transformation
 //! (including its geometric stiffness).
+//!
+//! Moment releases (OpenSees `-release` / `-releasez` in 2D, `-releasez` / `-releasey` in
+//! 3D, codes 0 none, 1 end I, 2 end J, 3 both; see [`MomentRelease`]) condense the released
+//! end moment out of the bending block: with end I released the block becomes
+//! `[0 0; 0 3EI/L]` (the propped cantilever's `3EI/L`), with J released `[3EI/L 0; 0 0]`,
+//! with both zero, as OpenSees's `ElasticBeam2d/3d` (3.7). The mass matrix is unchanged by a
+//! release, as OpenSees's.
 
 use crate::line_mass::LineMass;
 use crate::transform::axes::block_rotation;
@@ -43,6 +50,62 @@ pub struct ElasticSection3d {
     pub g: f64,
     /// Torsional constant `J`.
     pub j: f64,
+}
+
+/// A moment release at the ends of an elastic beam-column (OpenSees `-release code`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum MomentRelease {
+    /// No release (code 0).
+    #[default]
+    None,
+    /// The moment at end I is zero (code 1).
+    I,
+    /// The moment at end J is zero (code 2).
+    J,
+    /// Both end moments are zero (code 3).
+    Both,
+}
+
+impl MomentRelease {
+    /// The release of OpenSees code `code` (0, 1, 2 or 3).
+    pub fn from_code(code: i64) -> Result<Self, ElementError> {
+        Ok(match code {
+            0 => Self::None,
+            1 => Self::I,
+            2 => Self::J,
+            3 => Self::Both,
+            other => {
+                return Err(crate::validate::invalid(
+                    NAME,
+                    format!("release code {other} must be 0 (none), 1 (I), 2 (J) or 3 (both)"),
+                ))
+            }
+        })
+    }
+
+    /// Condenses the released end moments out of the bending block on basic DOFs `i`, `j`
+    /// of the row-major `n x n` basic stiffness (static condensation of a zero end moment).
+    fn condense(self, kb: &mut [f64; 36], n: usize, i: usize, j: usize) {
+        let (kept, released) = match self {
+            Self::None => return,
+            Self::I => (Some(j), i),
+            Self::J => (Some(i), j),
+            Self::Both => (None, i),
+        };
+        if kb[released * n + released] == 0.0 {
+            return; // already released
+        }
+        if let Some(k) = kept {
+            let condensed = kb[k * n + k] - kb[k * n + released] * kb[released * n + k]
+                / kb[released * n + released];
+            kb[k * n + k] = condensed;
+        } else {
+            kb[j * n + j] = 0.0;
+        }
+        kb[released * n + released] = 0.0;
+        kb[i * n + j] = 0.0;
+        kb[j * n + i] = 0.0;
+    }
 }
 
 /// Elastic beam-column element (2D: ndf 3, 3D: ndf 6).
@@ -147,6 +210,27 @@ impl ElasticBeamColumn {
         };
         el.recompute();
         el
+    }
+
+    /// Releases the end moments about the local z axis (2D: the only bending axis; OpenSees
+    /// `-release` / `-releasez`).
+    pub fn with_release_z(mut self, release: MomentRelease) -> Self {
+        release.condense(&mut self.kb, self.nb, 1, 2);
+        self.recompute();
+        self
+    }
+
+    /// Releases the end moments about the local y axis (3D only; OpenSees `-releasey`).
+    pub fn with_release_y(mut self, release: MomentRelease) -> Result<Self, ElementError> {
+        if self.nb != 6 {
+            return Err(crate::validate::invalid(
+                NAME,
+                "-releasey needs a 3D element (a 2D element bends about z only)",
+            ));
+        }
+        release.condense(&mut self.kb, 6, 3, 4);
+        self.recompute();
+        Ok(self)
     }
 
     /// The coordinate transformation.

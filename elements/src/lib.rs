@@ -24,19 +24,23 @@ pub mod impact_rocking;
 mod line_mass;
 mod matrix;
 pub mod springs;
+pub mod timoshenko_beam;
 pub mod transform;
 pub mod truss;
 mod validate;
 pub mod zero_length_section;
 
-pub use beam_column::{BeamIntegration, DispBeamColumn, ForceBeamColumn, ForceIteration};
+pub use beam_column::{
+    BeamIntegration, DispBeamColumn, ForceBeamColumn, ForceIteration, HingeKind, SectionRole,
+};
 pub use devices::{
     ElastomericBearing, MrDamper, MrDamperParams, MrState, SsiFoundation, VoltageCommand,
 };
-pub use elastic_beam::{ElasticBeamColumn, ElasticSection2d, ElasticSection3d};
+pub use elastic_beam::{ElasticBeamColumn, ElasticSection2d, ElasticSection3d, MomentRelease};
 pub use impact_rocking::{ImpactPhase, ImpactRockingParams, ZeroLengthImpactRocking};
 pub use line_mass::LineMass;
 pub use springs::{LinkOptions, Orientation, TwoNodeLink, ZeroLength};
+pub use timoshenko_beam::{ElasticTimoshenkoBeam, TimoshenkoSection2d, TimoshenkoSection3d};
 pub use transform::{
     CoordTransform, CorotTransf2d, CorotTransf3d, GeomTransf, LinearTransf2d, LinearTransf3d,
 };

@@ -89,3 +89,57 @@ fn bad_rules_are_typed_errors() {
     assert_eq!(u.kind(), "UserDefined");
     assert_eq!(u.len(), 2);
 }
+
+/// Points `x` and weights `w L` of the hinge rules on `L = 4`, `lpI = 0.5`, `lpJ = 0.3`, as
+/// OpenSeesRT 0.1.32 reports them (`eleResponse integrationPoints / integrationWeights`).
+#[test]
+fn hinge_rules_match_opensees_points_and_weights() {
+    use seisfe_elements::{HingeKind, SectionRole};
+    let cases: [(HingeKind, &[f64], &[f64]); 4] = [
+        (
+            HingeKind::Radau,
+            &[0.0, 1.3333333333333333, 2.1690598923241495, 2.6309401076758503, 3.2, 4.0],
+            &[0.5, 1.5, 0.4, 0.4, 0.9, 0.3],
+        ),
+        (
+            HingeKind::RadauTwo,
+            &[0.0, 0.3333333333333333, 1.1762395692965988, 3.023760430703401, 3.8, 4.0],
+            &[0.125, 0.375, 1.6, 1.6, 0.225, 0.075],
+        ),
+        (
+            HingeKind::Midpoint,
+            &[0.25, 1.1762395692965988, 3.0237604307034016, 3.85],
+            &[0.5, 1.6, 1.6, 0.3],
+        ),
+        (
+            HingeKind::Endpoint,
+            &[0.0, 1.1762395692965988, 3.0237604307034016, 4.0],
+            &[0.5, 1.6, 1.6, 0.3],
+        ),
+    ];
+    let l = 4.0;
+    for (kind, x, w) in cases {
+        let r = BeamIntegration::hinge(kind, 0.5, 0.3).unwrap();
+        assert_eq!(r.len(), x.len());
+        assert_eq!(kind.roles().len(), x.len());
+        let (p, q) = r.at_length(l).unwrap();
+        for i in 0..x.len() {
+            assert!((p[i] * l - x[i]).abs() < 1e-14, "{kind:?} {p:?}");
+            assert!((q[i] * l - w[i]).abs() < 1e-14, "{kind:?} {q:?}");
+        }
+        assert!((q.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+    }
+    // HingeRadau: only the end points take the hinge sections
+    assert_eq!(HingeKind::Radau.roles()[1], SectionRole::Interior);
+    assert_eq!(HingeKind::RadauTwo.roles()[1], SectionRole::HingeI);
+}
+
+#[test]
+fn hinge_rules_refuse_hinges_that_leave_no_interior() {
+    use seisfe_elements::HingeKind;
+    let r = BeamIntegration::hinge(HingeKind::Radau, 0.6, 0.5).unwrap();
+    let e = r.at_length(4.0).unwrap_err().to_string();
+    assert!(e.contains("HingeRadau") && e.contains("no interior"), "{e}");
+    assert!(BeamIntegration::hinge(HingeKind::Midpoint, 0.6, 0.5).unwrap().at_length(4.0).is_ok());
+    assert!(BeamIntegration::hinge(HingeKind::Endpoint, -0.1, 0.5).is_err());
+}

@@ -19,8 +19,8 @@ pub struct Transf {
 pub struct Integration {
     /// The rule.
     pub rule: BeamIntegration,
-    /// Section tag used at every point.
-    pub section: u32,
+    /// Section tag of every point (`rule.len()` of them), from end I to end J.
+    pub sections: Vec<u32>,
 }
 
 /// The nodes of a new element, resolved by the model.

@@ -425,13 +425,15 @@ pub fn analyze(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     Ok(Reply::Value("0".into()))
 }
 
-/// `eigen <-fullGenLapack|-genBandArpack|...> numModes`: the eigenvalues `omega^2`.
+/// `eigen <-fullGenLapack|-genBandArpack|...> <-findLargest> numModes`: the eigenvalues
+/// `omega^2` (the largest with `-findLargest`, unless `-fullGenLapack`, as OpenSees).
 pub fn eigen(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
-    let mut dense = false;
+    let (mut dense, mut largest) = (false, false);
     let mut n = None;
     while let Some(w) = a.opt_word() {
         match w.as_str() {
             "-fullGenLapack" => dense = true,
+            "-findLargest" => largest = true,
             "-genBandArpack" | "-symmBandLapack" | "-standard" | "-generalized" => {}
             _ => {
                 let v = w.parse::<usize>().ok().filter(|&v| v > 0);
@@ -445,8 +447,10 @@ pub fn eigen(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     s.flush_pattern()?;
     s.strategy.eigenvectors.clear();
     let d = s.domain("eigen")?;
-    let solver: Box<dyn EigenSolver> = if dense || d.total_dofs() <= 600 {
-        Box::new(DenseGeneralizedEigen::new())
+    // OpenSees's FullGenEigenSolver ignores -findLargest; its ARPACK solvers honour it
+    let largest = largest && !dense;
+    let solver: Box<dyn EigenSolver> = if dense || largest || d.total_dofs() <= 600 {
+        Box::new(DenseGeneralizedEigen::new().largest(largest))
     } else {
         Box::new(SparseShiftInvertLanczos::new())
     };

@@ -4,7 +4,7 @@
 use crate::args::Args;
 use crate::error::CliError;
 use crate::session::{Reply, Session};
-use seisfe::elements::GeomTransf;
+use seisfe::elements::{BeamIntegration, GeomTransf, HingeKind, SectionRole};
 use seisfe::kernel::EleTag;
 use seisfe_registry::builtin::elements::integration_rule;
 pub use seisfe_registry::{Integration, Transf};
@@ -37,19 +37,46 @@ pub fn geom_transf(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     Ok(Reply::empty())
 }
 
-/// `beamIntegration Lobatto|Legendre tag secTag N`.
+/// `beamIntegration Lobatto|Legendre tag secTag N`, or a plastic-hinge rule
+/// `HingeRadau|HingeRadauTwo|HingeMidpoint|HingeEndpoint tag secI lpI secJ lpJ secE`.
 pub fn beam_integration(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let name = a.word("type")?;
     let tag = a.tag("tag")?;
-    let section = a.tag("secTag")?;
-    let n = a.usize("N")?;
-    a.finish()?;
-    let rule = integration_rule(&name, n, a)?;
-    if !s.sections.contains_key(&section) {
-        return Err(a.error(format!("section {section} is not defined")));
+    let hinge = match name.as_str() {
+        "HingeRadau" => Some(HingeKind::Radau),
+        "HingeRadauTwo" => Some(HingeKind::RadauTwo),
+        "HingeMidpoint" => Some(HingeKind::Midpoint),
+        "HingeEndpoint" => Some(HingeKind::Endpoint),
+        _ => None,
+    };
+    let (rule, sections) = if let Some(kind) = hinge {
+        let (sec_i, lp_i) = (a.tag("secTagI")?, a.f64("lpI")?);
+        let (sec_j, lp_j) = (a.tag("secTagJ")?, a.f64("lpJ")?);
+        let sec_e = a.tag("secTagInterior")?;
+        a.finish()?;
+        let rule = BeamIntegration::hinge(kind, lp_i, lp_j).map_err(|e| a.error(e.to_string()))?;
+        let sections = kind
+            .roles()
+            .iter()
+            .map(|r| match r {
+                SectionRole::HingeI => sec_i,
+                SectionRole::HingeJ => sec_j,
+                SectionRole::Interior => sec_e,
+            })
+            .collect();
+        (rule, sections)
+    } else {
+        let section = a.tag("secTag")?;
+        let n = a.usize("N")?;
+        a.finish()?;
+        let rule = integration_rule(&name, n, a)?;
+        (rule, vec![section; n])
+    };
+    if let Some(missing) = sections.iter().find(|t| !s.sections.contains_key(t)) {
+        return Err(a.error(format!("section {missing} is not defined")));
     }
     if s.integrations
-        .insert(tag, Integration { rule, section })
+        .insert(tag, Integration { rule, sections })
         .is_some()
     {
         return Err(a.error(format!("beamIntegration {tag} is already defined")));

@@ -13,7 +13,8 @@ fn join(values: &[f64]) -> String {
 }
 
 /// `nodeDisp node <dof>` (and `nodeVel`, `nodeAccel`, `nodeReaction`): one value, or every
-/// DOF's value without `dof`.
+/// DOF's value without `dof` or with `dof <= 0` (OpenSees reads `dof - 1` and returns the
+/// list for any negative index).
 pub fn node_value_cmd(s: &mut Session, a: &mut Args, name: &str) -> Result<Reply, CliError> {
     let what = match name {
         "nodeDisp" => NodeResponse::Disp,
@@ -22,17 +23,21 @@ pub fn node_value_cmd(s: &mut Session, a: &mut Args, name: &str) -> Result<Reply
         _ => NodeResponse::Reaction,
     };
     let node = NodeTag(a.tag("nodeTag")?);
-    let dof = if a.is_empty() {
-        None
-    } else {
-        Some(a.usize("dof")?)
+    let dof = match a.opt_word() {
+        None => None,
+        Some(w) => {
+            let k: i64 = w
+                .parse()
+                .map_err(|_| a.error(format!("dof must be an integer, got '{w}'")))?;
+            usize::try_from(k).ok().filter(|k| *k > 0)
+        }
     };
     a.finish()?;
     let d = s.domain(name)?;
     let idx = d.node_idx(node, name).ctx(name)?;
     let ndf = d.node(idx).ndf;
     let values = match dof {
-        Some(k) if k == 0 || k > ndf => {
+        Some(k) if k > ndf => {
             return Err(a.error(format!("dof must be in 1..={ndf}, got {k}")))
         }
         Some(k) => vec![node_value(d, what, node, k - 1).ctx(name)?],

@@ -123,8 +123,8 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "beamIntegration",
-        usage: "`Lobatto/Legendre tag secTag N`",
-        not_yet: "other rules",
+        usage: "`Lobatto/Legendre tag secTag N`; plastic hinges (Scott & Fenves 2006) `HingeRadau/HingeRadauTwo/HingeMidpoint/HingeEndpoint tag secTagI lpI secTagJ lpJ secTagInterior`",
+        not_yet: "other rules (`NewtonCotes`, `Radau`, `UserDefined`, `FixedLocation`, ...)",
         block: false,
         run: element::beam_integration,
     },
@@ -263,7 +263,7 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "eigen",
-        usage: "`<-fullGenLapack -genBandArpack ...> n` -> eigenvalues omega^2 (dense solver up to 600 DOFs, shift-invert Lanczos above)",
+        usage: "`<-fullGenLapack -genBandArpack ...> <-findLargest> n` -> eigenvalues omega^2 (dense solver up to 600 DOFs, shift-invert Lanczos above); `-findLargest`: the n largest, ascending, with the dense solver (as OpenSees's ARPACK solvers; with `-fullGenLapack` OpenSees ignores it, and so does seisfe)",
         not_yet: "",
         block: false,
         run: analysis::eigen,
@@ -322,7 +322,7 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "nodeDisp",
-        usage: "`nodeTag <dof>`",
+        usage: "`nodeTag <dof>` (without `dof`, or `dof <= 0`: the list of every DOF, as OpenSees)",
         not_yet: "",
         block: false,
         run: |s, a| query::node_value_cmd(s, a, "nodeDisp"),

@@ -1,5 +1,5 @@
 //! Integration rules along a beam-column (OpenSees `beamIntegration Lobatto | Legendre |
-//! UserDefined`).
+//! UserDefined | HingeRadau | HingeRadauTwo | HingeMidpoint | HingeEndpoint`).
 //!
 //! Points are given in natural coordinates `xi = x / L` in `[0, 1]` and weights sum to 1, as
 //! OpenSees's `getSectionLocations` / `getSectionWeights`. The Gauss rules are computed for any
@@ -8,6 +8,13 @@
 //! * Gauss-Legendre with `n` points integrates polynomials of degree `2n - 1` exactly;
 //! * Gauss-Lobatto with `n >= 2` points (both ends included: the sections where the moment of
 //!   a frame member peaks) integrates polynomials of degree `2n - 3` exactly.
+//!
+//! The plastic-hinge rules of Scott & Fenves (2006, "Plastic hinge integration methods for
+//! force-based beam-column elements", J. Struct. Eng. 132(2)), with hinge lengths `lp_I`,
+//! `lp_J` and the interior `[lp_I', L - lp_J']` integrated by two-point Gauss-Legendre
+//! (OpenSees `HingeRadauBeamIntegration` etc.), depend on the element length, so their
+//! points come from [`BeamIntegration::at_length`]; [`HingeKind`] lists them with the
+//! section each point takes.
 
 use crate::validate::invalid;
 use seisfe_kernel::ElementError;
@@ -17,12 +24,70 @@ pub const MAX_POINTS: usize = 30;
 
 const NAME: &str = "beamIntegration";
 
+/// A plastic-hinge integration rule (Scott & Fenves 2006; OpenSees `beamIntegration
+/// HingeRadau | HingeRadauTwo | HingeMidpoint | HingeEndpoint tag secI lpI secJ lpJ secE`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HingeKind {
+    /// Modified two-point Gauss-Radau over `4 lp` at each end: points `0, 8/3 lp` with
+    /// weights `lp, 3 lp`; only the end point takes the hinge section, the other the
+    /// interior one, so the hinge integrates over exactly `lp`. 6 points.
+    Radau,
+    /// Two-point Gauss-Radau over `lp` at each end: points `0, 2/3 lp`, weights
+    /// `lp/4, 3 lp/4`, both with the hinge section. 6 points.
+    RadauTwo,
+    /// Midpoint rule in each hinge: one point at `lp/2`, weight `lp`. 4 points.
+    Midpoint,
+    /// One point at each end with weight `lp`. 4 points.
+    Endpoint,
+}
+
+/// Which section a point of a rule takes: the hinge section of end I, of end J, or the
+/// interior one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SectionRole {
+    /// The hinge at end I.
+    HingeI,
+    /// The hinge at end J.
+    HingeJ,
+    /// The interior (usually elastic) section.
+    Interior,
+}
+
+impl HingeKind {
+    /// The OpenSees name of the rule.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Radau => "HingeRadau",
+            Self::RadauTwo => "HingeRadauTwo",
+            Self::Midpoint => "HingeMidpoint",
+            Self::Endpoint => "HingeEndpoint",
+        }
+    }
+
+    /// The section of every point, from end I to end J (OpenSees's `secTags`).
+    pub fn roles(self) -> &'static [SectionRole] {
+        use SectionRole::{HingeI as I, HingeJ as J, Interior as E};
+        match self {
+            Self::Radau => &[I, E, E, E, E, J],
+            Self::RadauTwo => &[I, I, E, E, J, J],
+            Self::Midpoint | Self::Endpoint => &[I, E, E, J],
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Rule {
+    /// Points and weights in natural coordinates, independent of the length.
+    Fixed { points: Vec<f64>, weights: Vec<f64> },
+    /// A plastic-hinge rule with hinge lengths `lp_i`, `lp_j`.
+    Hinge { kind: HingeKind, lp_i: f64, lp_j: f64 },
+}
+
 /// An integration rule along the element, in natural coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BeamIntegration {
     kind: &'static str,
-    points: Vec<f64>,
-    weights: Vec<f64>,
+    rule: Rule,
 }
 
 impl BeamIntegration {
@@ -95,43 +160,133 @@ impl BeamIntegration {
         }
         Ok(Self {
             kind: "UserDefined",
-            points: points.to_vec(),
-            weights: weights.to_vec(),
+            rule: Rule::Fixed {
+                points: points.to_vec(),
+                weights: weights.to_vec(),
+            },
         })
+    }
+
+    /// A plastic-hinge rule with hinge lengths `lp_i`, `lp_j` (finite, >= 0; whether they
+    /// fit the element is checked by [`at_length`](Self::at_length)).
+    pub fn hinge(kind: HingeKind, lp_i: f64, lp_j: f64) -> Result<Self, ElementError> {
+        for (name, lp) in [("lpI", lp_i), ("lpJ", lp_j)] {
+            if !(lp.is_finite() && lp >= 0.0) {
+                return Err(invalid(
+                    NAME,
+                    format!("{}: {name} = {lp} must be finite and >= 0", kind.name()),
+                ));
+            }
+        }
+        Ok(Self {
+            kind: kind.name(),
+            rule: Rule::Hinge { kind, lp_i, lp_j },
+        })
+    }
+
+    /// The hinge rule and its lengths `(kind, lp_I, lp_J)`, or `None` for the other rules.
+    pub fn hinge_kind(&self) -> Option<(HingeKind, f64, f64)> {
+        match self.rule {
+            Rule::Hinge { kind, lp_i, lp_j } => Some((kind, lp_i, lp_j)),
+            Rule::Fixed { .. } => None,
+        }
+    }
+
+    /// Points `xi` in `[0, 1]` and weights (fractions of `length`) of the rule on an element
+    /// of length `length`. A hinge rule fails when its hinges leave no interior (the
+    /// interior weight `1/2 - 2 (lp_I + lp_J) / L` of HingeRadau, `1/2 - (lp_I + lp_J) /
+    /// (2 L)` of the others, must be > 0).
+    pub fn at_length(&self, length: f64) -> Result<(Vec<f64>, Vec<f64>), ElementError> {
+        let (kind, lp_i, lp_j) = match &self.rule {
+            Rule::Fixed { points, weights } => return Ok((points.clone(), weights.clone())),
+            Rule::Hinge { kind, lp_i, lp_j } => (*kind, *lp_i, *lp_j),
+        };
+        let (a, b) = (lp_i / length, lp_j / length);
+        // the interior [c_I, 1 - c_J] by two-point Gauss-Legendre
+        let (c_i, c_j) = match kind {
+            HingeKind::Radau => (4.0 * a, 4.0 * b),
+            _ => (a, b),
+        };
+        let half = 0.5 * (1.0 - c_i - c_j);
+        if half.is_nan() || half <= 0.0 {
+            return Err(invalid(
+                NAME,
+                format!(
+                    "{}: hinge lengths lpI = {lp_i}, lpJ = {lp_j} leave no interior on an                      element of length {length}",
+                    kind.name()
+                ),
+            ));
+        }
+        let mid = c_i + half;
+        let g = half / 3.0_f64.sqrt();
+        let interior = ([mid - g, mid + g], [half, half]);
+        let (points, weights) = match kind {
+            HingeKind::Radau => (
+                vec![0.0, 8.0 / 3.0 * a, interior.0[0], interior.0[1], 1.0 - 8.0 / 3.0 * b, 1.0],
+                vec![a, 3.0 * a, half, half, 3.0 * b, b],
+            ),
+            HingeKind::RadauTwo => (
+                vec![0.0, 2.0 / 3.0 * a, interior.0[0], interior.0[1], 1.0 - 2.0 / 3.0 * b, 1.0],
+                vec![0.25 * a, 0.75 * a, half, half, 0.75 * b, 0.25 * b],
+            ),
+            HingeKind::Midpoint => (
+                vec![0.5 * a, interior.0[0], interior.0[1], 1.0 - 0.5 * b],
+                vec![a, interior.1[0], interior.1[1], b],
+            ),
+            HingeKind::Endpoint => (
+                vec![0.0, interior.0[0], interior.0[1], 1.0],
+                vec![a, interior.1[0], interior.1[1], b],
+            ),
+        };
+        Ok((points, weights))
     }
 
     /// Maps a rule on `[-1, 1]` (weights summing to 2) to `[0, 1]`.
     fn from_symmetric(kind: &'static str, x: &[f64], w: &[f64]) -> Self {
         Self {
             kind,
-            points: x.iter().map(|x| 0.5 * (x + 1.0)).collect(),
-            weights: w.iter().map(|w| 0.5 * w).collect(),
+            rule: Rule::Fixed {
+                points: x.iter().map(|x| 0.5 * (x + 1.0)).collect(),
+                weights: w.iter().map(|w| 0.5 * w).collect(),
+            },
         }
     }
 
-    /// Rule name as in OpenSees (`Lobatto`, `Legendre`, `UserDefined`).
+    /// Rule name as in OpenSees (`Lobatto`, `Legendre`, `UserDefined`, `HingeRadau`, ...).
     pub fn kind(&self) -> &'static str {
         self.kind
     }
 
     /// Number of points (sections).
     pub fn len(&self) -> usize {
-        self.points.len()
+        match &self.rule {
+            Rule::Fixed { points, .. } => points.len(),
+            Rule::Hinge { kind, .. } => kind.roles().len(),
+        }
     }
 
     /// Always false: a rule has at least one point.
     pub fn is_empty(&self) -> bool {
-        self.points.is_empty()
+        self.len() == 0
     }
 
-    /// Locations `xi = x / L` in `[0, 1]`, ascending for the Gauss rules.
+    /// Locations `xi = x / L` in `[0, 1]` of a length-independent rule, ascending for the
+    /// Gauss rules; empty for a hinge rule, whose points depend on the length
+    /// ([`at_length`](Self::at_length)).
     pub fn points(&self) -> &[f64] {
-        &self.points
+        match &self.rule {
+            Rule::Fixed { points, .. } => points,
+            Rule::Hinge { .. } => &[],
+        }
     }
 
-    /// Weights (fractions of the length, summing to 1).
+    /// Weights (fractions of the length, summing to 1) of a length-independent rule; empty
+    /// for a hinge rule.
     pub fn weights(&self) -> &[f64] {
-        &self.weights
+        match &self.rule {
+            Rule::Fixed { weights, .. } => weights,
+            Rule::Hinge { .. } => &[],
+        }
     }
 }
 

@@ -23,4 +23,4 @@ mod stations;
 pub use compatibility::ForceIteration;
 pub use disp_based::DispBeamColumn;
 pub use force_based::ForceBeamColumn;
-pub use integration::{BeamIntegration, MAX_POINTS};
+pub use integration::{BeamIntegration, HingeKind, SectionRole, MAX_POINTS};

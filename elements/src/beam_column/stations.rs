@@ -170,9 +170,10 @@ impl Stations {
                 ),
             ));
         }
+        let (points, weights) = integration.at_length(length)?;
         let mut interp = Vec::with_capacity(n);
         let mut order = Vec::with_capacity(n);
-        for (s, &xi) in sections.iter().zip(integration.points()) {
+        for (s, &xi) in sections.iter().zip(&points) {
             if s.order() == 0 || s.order() > 6 {
                 return Err(invalid(
                     element,
@@ -184,8 +185,8 @@ impl Stations {
         }
         Ok(Self {
             sections,
-            xi: integration.points().to_vec(),
-            wl: integration.weights().iter().map(|w| w * length).collect(),
+            xi: points,
+            wl: weights.iter().map(|w| w * length).collect(),
             interp,
             order,
         })

@@ -8,7 +8,7 @@ use crate::error::Error;
 use crate::table::{ElementFactory, Entry};
 use seisfe_elements::{
     BeamIntegration, DispBeamColumn, ElasticBeamColumn, ElasticSection2d, ElasticSection3d,
-    ForceBeamColumn, LineMass, LinkOptions, Orientation, Truss, TrussGeometry, TwoNodeLink,
+    ForceBeamColumn, LineMass, LinkOptions, MomentRelease, Orientation, Truss, TrussGeometry, TwoNodeLink,
     ZeroLength, ZeroLengthSection,
 };
 use seisfe_kernel::{Element, ElementError, UniaxialMaterial};
@@ -36,7 +36,7 @@ pub fn entries() -> Vec<Entry<ElementFactory>> {
         },
         Entry {
             name: "elasticBeamColumn",
-            usage: "2D `iNode jNode A E Iz transfTag`, 3D `iNode jNode A E G J Iy Iz transfTag`, `<-mass m> <-cMass> <-lMass>`",
+            usage: "2D `iNode jNode A E Iz transfTag`, 3D `iNode jNode A E G J Iy Iz transfTag`, `<-mass m> <-cMass> <-lMass>`, moment releases `<-release/-releasez code>` (2D), `<-releasez code> <-releasey code>` (3D; codes 0 none, 1 I, 2 J, 3 both, as OpenSees 3.7)",
             not_yet: "the section form",
             build: elastic_beam,
         },
@@ -89,12 +89,12 @@ pub fn integration_rule(name: &str, n: usize, a: &Args) -> Result<BeamIntegratio
     r.map_err(|e| a.error(e.to_string()))
 }
 
-fn transf(cx: &dyn BuildContext, tag: u32, a: &Args) -> Result<Transf, Error> {
+pub(crate) fn transf(cx: &dyn BuildContext, tag: u32, a: &Args) -> Result<Transf, Error> {
     cx.transf(tag)
         .ok_or_else(|| a.error(format!("geomTransf {tag} is not defined")))
 }
 
-fn nodes(
+pub(crate) fn nodes(
     cx: &mut dyn BuildContext,
     tag: u32,
     tags: &[u32],
@@ -104,7 +104,7 @@ fn nodes(
 }
 
 /// The boxed element, or the element's error naming the command and the tag.
-fn built<E: Element + 'static>(
+pub(crate) fn built<E: Element + 'static>(
     e: Result<E, ElementError>,
     tag: u32,
     a: &Args,
@@ -115,7 +115,7 @@ fn built<E: Element + 'static>(
     }
 }
 
-fn orientation(a: &mut Args, ndm: usize) -> Result<Orientation, Error> {
+pub(crate) fn orientation(a: &mut Args, ndm: usize) -> Result<Orientation, Error> {
     let v = a.numbers("orientation vector")?;
     match v.as_slice() {
         [x1, x2, x3, y1, y2, y3] => Ok(Orientation {
@@ -163,21 +163,46 @@ fn truss(
     )
 }
 
-fn line_mass(a: &mut Args) -> Result<LineMass, Error> {
+/// The options of `elasticBeamColumn`: its mass and its moment releases.
+struct ElasticOptions {
+    mass: LineMass,
+    release_z: MomentRelease,
+    release_y: MomentRelease,
+}
+
+/// `<-mass m> <-cMass> <-lMass> <-release/-releasez code> <-releasey code>` (`-releasey`
+/// in 3D only).
+fn elastic_options(a: &mut Args, ndm: usize) -> Result<ElasticOptions, Error> {
     let (mut rho, mut consistent) = (0.0, false);
+    let (mut release_z, mut release_y) = (MomentRelease::None, MomentRelease::None);
+    let release = |a: &mut Args| -> Result<MomentRelease, Error> {
+        let code = a.usize("releaseCode")?;
+        MomentRelease::from_code(code as i64).map_err(|e| a.error(e.to_string()))
+    };
     while let Some(opt) = a.opt_word() {
         match opt.as_str() {
             "-mass" => rho = a.f64("massDens")?,
             "-cMass" => consistent = true,
             "-lMass" => consistent = false,
+            // OpenSees's 2D element reads both names, the 3D one `-releasez` only
+            "-release" if ndm == 2 => release_z = release(a)?,
+            "-releasez" => release_z = release(a)?,
+            "-releasey" if ndm == 3 => release_y = release(a)?,
+            "-releasey" => {
+                return Err(a.error("-releasey needs a 3D model (a 2D element bends about z only)"))
+            }
             other => return Err(a.unknown_option(other)),
         }
     }
-    Ok(mass_of(rho, consistent))
+    Ok(ElasticOptions {
+        mass: mass_of(rho, consistent),
+        release_z,
+        release_y,
+    })
 }
 
 /// OpenSees's `-rho` / `-mass` with `-cMass`: lumped unless consistent is asked for.
-fn mass_of(rho: f64, consistent: bool) -> LineMass {
+pub(crate) fn mass_of(rho: f64, consistent: bool) -> LineMass {
     if rho == 0.0 {
         LineMass::None
     } else if consistent {
@@ -197,7 +222,7 @@ fn elastic_beam(
     if n.ndm == 3 {
         let v = a.f64s("A E G J Iy Iz", 6)?;
         let t = transf(cx, a.tag("transfTag")?, a)?;
-        let mass = line_mass(a)?;
+        let o = elastic_options(a, 3)?;
         let sec = ElasticSection3d {
             a: v[0],
             e: v[1],
@@ -207,21 +232,23 @@ fn elastic_beam(
             iz: v[5],
         };
         built(
-            ElasticBeamColumn::new_3d(&n.idx, &n.coord_refs(), n.ndm, sec, t.kind, t.vecxz, mass),
+            ElasticBeamColumn::new_3d(&n.idx, &n.coord_refs(), n.ndm, sec, t.kind, t.vecxz, o.mass)
+                .and_then(|e| e.with_release_z(o.release_z).with_release_y(o.release_y)),
             tag,
             a,
         )
     } else {
         let v = a.f64s("A E Iz", 3)?;
         let t = transf(cx, a.tag("transfTag")?, a)?;
-        let mass = line_mass(a)?;
+        let o = elastic_options(a, 2)?;
         let sec = ElasticSection2d {
             a: v[0],
             e: v[1],
             iz: v[2],
         };
         built(
-            ElasticBeamColumn::new_2d(&n.idx, &n.coord_refs(), n.ndm, sec, t.kind, mass),
+            ElasticBeamColumn::new_2d(&n.idx, &n.coord_refs(), n.ndm, sec, t.kind, o.mass)
+                .map(|e| e.with_release_z(o.release_z)),
             tag,
             a,
         )
@@ -264,8 +291,8 @@ fn beam_column(
         (
             t,
             Integration {
+                sections: vec![second; rule.len()],
                 rule,
-                section: second,
             },
         )
     } else {
@@ -284,8 +311,11 @@ fn beam_column(
         (t, integration)
     };
     let n = nodes(cx, tag, &[i, j], a)?;
-    let section = cx.section(integration.section, a.command())?;
-    let sections = vec![section; integration.rule.len()];
+    let sections = integration
+        .sections
+        .iter()
+        .map(|&s| cx.section(s, a.command()))
+        .collect::<Result<Vec<_>, _>>()?;
     let (c, ndm, rule) = (n.coord_refs(), n.ndm, &integration.rule);
     match (kind, ndm) {
         (Beam::Disp, 3) => built(

@@ -2,6 +2,7 @@
 //! under its OpenSees name.
 
 pub mod elements;
+mod elements_more;
 pub mod materials;
 mod materials_more;
 pub mod sections;
@@ -12,7 +13,7 @@ impl Registry {
     /// Every built-in element, uniaxial material and section.
     pub fn builtin() -> Self {
         let mut r = Registry::empty();
-        for e in elements::entries() {
+        for e in elements::entries().into_iter().chain(elements_more::entries()) {
             r.add_element(e);
         }
         for m in materials::entries() {

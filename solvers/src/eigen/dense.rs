@@ -17,11 +17,12 @@ use crate::linear::DenseCholesky;
 /// Cholesky factor `M_mm = L L^T` (diagonal or consistent mass) turns `K_c phi_m = lambda
 /// M_mm phi_m` into the standard symmetric problem `L^-1 K_c L^-T y = lambda y`, solved by
 /// faer's self-adjoint eigen decomposition; then `phi_m = L^-T y` and the massless DOFs
-/// follow from `phi_0 = -K_00^-1 K_0m phi_m`. Returns the lowest `n_modes` eigenvalues,
-/// ascending, with mass-normalized vectors.
+/// follow from `phi_0 = -K_00^-1 K_0m phi_m`. Returns the lowest `n_modes` eigenvalues
+/// (the highest with [`largest`](Self::largest)), ascending, with mass-normalized vectors.
 #[derive(Clone, Debug)]
 pub struct DenseGeneralizedEigen {
     par: Par,
+    largest: bool,
 }
 
 impl Default for DenseGeneralizedEigen {
@@ -33,7 +34,17 @@ impl Default for DenseGeneralizedEigen {
 impl DenseGeneralizedEigen {
     /// A sequential solver.
     pub fn new() -> Self {
-        Self { par: Par::Seq }
+        Self {
+            par: Par::Seq,
+            largest: false,
+        }
+    }
+
+    /// Returns the `n_modes` largest eigenvalues instead of the smallest, still ascending
+    /// (OpenSees's `eigen -findLargest` with its default ARPACK solver).
+    pub fn largest(mut self, largest: bool) -> Self {
+        self.largest = largest;
+        self
     }
 
     /// Sets faer's parallelism (default sequential).
@@ -160,7 +171,11 @@ impl DenseGeneralizedEigen {
         let s = evd.S().column_vector();
         let mut order: Vec<usize> = (0..s.nrows()).collect();
         order.sort_by(|&i, &j| s[i].total_cmp(&s[j]));
-        order.truncate(n_modes);
+        if self.largest {
+            order.drain(..order.len() - n_modes);
+        } else {
+            order.truncate(n_modes);
+        }
         let mut y = Mat::from_fn(mass.len(), n_modes, |i, j| evd.U()[(i, order[j])]);
         solve_upper_triangular_in_place(l.transpose(), y.as_mut(), self.par);
         let y0 = x.map(|x| -(&x * &y));
