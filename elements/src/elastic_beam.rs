@@ -409,16 +409,16 @@ impl Element for ElasticBeamColumn {
         self.recompute();
     }
 
-    /// `GlobalForce`; `LocalForce` (end forces in the current local axes); `Deformation`
+    /// `GlobalForce`; `LocalForce` (end forces from the basic forces, as OpenSees's
+    /// `localForce`: shears `(M_I + M_J) / L`, no P-Delta shear); `Deformation`
     /// (basic deformations); `Named("basicForce")` (basic forces).
     fn response(&self, query: &Response) -> Option<Vec<f64>> {
         match query {
             Response::GlobalForce => Some(self.resisting_force().to_vec()),
-            Response::LocalForce => {
-                let mut local = vec![0.0; self.ndof];
-                self.transf.local_force(self.resisting_force(), &mut local);
-                Some(local)
-            }
+            Response::LocalForce => Some(crate::transform::local_force_from_basic(
+                self.basic_force(),
+                self.transf.initial_length(),
+            )),
             Response::Deformation => Some(self.transf.basic_deformation().to_vec()),
             Response::Named(n) if n == "basicForce" => Some(self.basic_force().to_vec()),
             _ => None,

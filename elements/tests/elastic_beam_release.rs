@@ -114,3 +114,35 @@ proptest! {
         prop_assert!(rel_diff(&k, &fd) < 1e-6, "{}", rel_diff(&k, &fd));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    /// `localForce` comes from the basic forces (OpenSees's definition); with the Linear
+    /// transformation it equals the global end forces rotated into the local axes.
+    #[test]
+    fn local_force_is_the_rotated_global_force_for_linear_geometry(
+        u in prop::collection::vec(-0.01..0.01_f64, 12),
+    ) {
+        let c: [&[f64]; 2] = [&[0.0, 0.0, 0.0], &[1.0, 2.0, 2.0]];
+        let mut el = ElasticBeamColumn::new_3d(&N2, &c, 3, SEC3, GeomTransf::Linear, [0.0, 0.0, 1.0], LineMass::None).unwrap();
+        update(&mut el, &u, &[0.0; 12]);
+        let local = el.response(&Response::LocalForce).unwrap();
+        let mut rotated = vec![0.0; 12];
+        el.transformation().local_force(el.resisting_force(), &mut rotated);
+        let peak = rotated.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for (a, b) in local.iter().zip(&rotated) {
+            prop_assert!((a - b).abs() < 1e-10 * peak, "{local:?} vs {rotated:?}");
+        }
+        let c2: [&[f64]; 2] = [&[0.0, 0.0], &[0.6, 0.8]];
+        let mut el2 = ElasticBeamColumn::new_2d(&N2, &c2, 2, ElasticSection2d { e: 2.0e4, a: 0.3, iz: 4.0e-3 }, GeomTransf::Linear, LineMass::None).unwrap();
+        update(&mut el2, &u[..6], &[0.0; 6]);
+        let local = el2.response(&Response::LocalForce).unwrap();
+        let mut rotated = vec![0.0; 6];
+        el2.transformation().local_force(el2.resisting_force(), &mut rotated);
+        let peak = rotated.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for (a, b) in local.iter().zip(&rotated) {
+            prop_assert!((a - b).abs() < 1e-10 * peak, "{local:?} vs {rotated:?}");
+        }
+    }
+}

@@ -10,7 +10,7 @@ section Fiber 1 {
 }
 section Elastic 2 200e6 0.06 4.5e-4
 geomTransf Linear 1
-beamIntegration HingeRadau 1 1 0.2 1 0.2 2
+beamIntegration HingeRadau 1 1 0.15 1 0.15 2
 element dispBeamColumn 1 1 2 1 1
 element dispBeamColumn 2 2 3 1 1
 recorder Node -file top.out -time -precision 16 -node 3 -dof 1 2 3 disp

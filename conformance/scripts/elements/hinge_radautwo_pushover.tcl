@@ -18,12 +18,11 @@ section Fiber 2 {
     layer straight 2 3 0.000314 0.16 0.16 0.16 -0.16
 }
 section Elastic 3 27e6 0.16 0.0016
-geomTransf PDelta 1
+geomTransf Linear 1
 beamIntegration HingeRadauTwo 1 1 0.4 2 0.25 3
 element forceBeamColumn 1 1 2 1 1
 recorder Node -file top.out -time -precision 16 -node 2 -dof 1 2 3 disp
 recorder Node -file base.out -time -precision 16 -node 1 -dof 1 2 3 reaction
-recorder Element -file basic.out -time -precision 16 -ele 1 localForce
 recorder Element -file sec1.out -time -precision 16 -ele 1 section 1 deformation
 recorder Element -file sec2.out -time -precision 16 -ele 1 section 2 force
 set f [open points.out w]

@@ -12,9 +12,10 @@ element elasticBeamColumn 3 3 5 0.06 30e6 8.0e-4 1 -release 1
 element elasticBeamColumn 4 5 4 0.06 30e6 8.0e-4 1 -release 2
 recorder Node -file disp.out -time -precision 16 -node 3 4 5 -dof 1 2 3 disp
 recorder Node -file react.out -time -precision 16 -node 1 2 -dof 1 2 3 reaction
-recorder Element -file force.out -time -precision 16 -ele 1 2 3 4 localForce
+recorder Element -file force.out -time -precision 16 -ele 1 2 localForce
+recorder Element -file beam.out -time -precision 16 -ele 3 4 force
 timeSeries Linear 1
-pattern Plain 1 1 { load 5 0.0 -80.0 0.0; load 3 0.0 -40.0 0.0; load 4 0.0 -40.0 0.0 }
+pattern Plain 1 1 { load 5 0.0 -80.0 6.0; load 3 0.0 -40.0 3.0; load 4 0.0 -40.0 -2.0 }
 constraints Plain
 numberer Plain
 system BandGeneral

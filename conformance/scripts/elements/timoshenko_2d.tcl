@@ -16,7 +16,7 @@ recorder Node -file react.out -time -precision 16 -node 1 11 -dof 1 2 3 reaction
 recorder Element -file force.out -time -precision 16 -ele 1 3 4 force
 recorder Element -file local.out -time -precision 16 -ele 1 3 5 localForce
 timeSeries Linear 1
-pattern Plain 1 1 { load 4 20.0 -30.0 5.0; load 13 50.0 -3000.0 0.0 }
+pattern Plain 1 1 { load 4 20.0 -30.0 5.0; load 13 50.0 -3000.0 2.0 }
 constraints Plain
 numberer Plain
 system BandGeneral

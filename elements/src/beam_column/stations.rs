@@ -85,17 +85,16 @@ impl Frame {
         Ok(&u[..self.ndof])
     }
 
-    /// `GlobalForce`, `LocalForce` (end forces in the current local axes), `Deformation`
-    /// (basic deformations) and `Named("basicForce")` (basic forces `q`).
+    /// `GlobalForce`, `LocalForce` (end forces from the basic forces, as OpenSees's
+    /// `localForce`: no P-Delta shear), `Deformation` (basic deformations) and
+    /// `Named("basicForce")` (basic forces `q`).
     pub(crate) fn response(&self, q: &[f64], query: &Response) -> Option<Vec<f64>> {
         match query {
             Response::GlobalForce => Some(self.force[..self.ndof].to_vec()),
-            Response::LocalForce => {
-                let mut local = vec![0.0; self.ndof];
-                self.transf
-                    .local_force(&self.force[..self.ndof], &mut local);
-                Some(local)
-            }
+            Response::LocalForce => Some(crate::transform::local_force_from_basic(
+                &q[..self.nb],
+                self.transf.initial_length(),
+            )),
             Response::Deformation => Some(self.transf.basic_deformation().to_vec()),
             Response::Named(n) if n == "basicForce" => Some(q[..self.nb].to_vec()),
             _ => None,

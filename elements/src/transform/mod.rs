@@ -63,6 +63,24 @@ pub trait CoordTransform: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
 
 dyn_clone::clone_trait_object!(CoordTransform);
 
+/// Local end forces from basic forces `q` as OpenSees's beam-columns report `localForce`
+/// (`ElasticBeam2d/3d`, `ForceBeamColumn2d/3d`, `DispBeamColumn2d/3d`): axial `-N, N`, end
+/// moments `q`, shears `(M_I + M_J) / L` of the *initial* length `l`, without the P-Delta
+/// shear of the transformation. 2D `[N_I, V_I, M_I, N_J, V_J, M_J]`, 3D `[N, Vy, Vz, T, My,
+/// Mz]` at I then at J.
+pub(crate) fn local_force_from_basic(q: &[f64], l: f64) -> Vec<f64> {
+    if q.len() == 3 {
+        let v = (q[1] + q[2]) / l;
+        vec![-q[0], v, q[1], q[0], -v, q[2]]
+    } else {
+        let vy = (q[1] + q[2]) / l;
+        let vz = (q[3] + q[4]) / l;
+        vec![
+            -q[0], vy, -vz, -q[5], q[3], q[1], q[0], -vy, vz, q[5], q[4], q[2],
+        ]
+    }
+}
+
 /// Which transformation an element builds (OpenSees `geomTransf Linear | PDelta | Corotational`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GeomTransf {
