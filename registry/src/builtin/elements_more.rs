@@ -35,13 +35,13 @@ pub fn entries() -> Vec<Entry<ElementFactory>> {
         },
         Entry {
             name: "seisfeMRDamper",
-            usage: "`iNode jNode -dir d <-orient x1 x2 x3 yp1 yp2 yp3> (-spencer1997 <-lengthUnit f> | -params c0a c0b k0 c1a c1b k1 x0 alphaA alphaB gamma beta A n eta) <-voltage v>`: the modified Bouc-Wen MR damper (Spencer et al. 1997, Eq. 2.12-2.14) at a constant commanded voltage (seisfe; OpenSees has none)",
+            usage: "`iNode jNode -dir d <-orient x1 x2 x3 yp1 yp2 yp3>` (`-spencer1997 <-lengthUnit f>` or `-params c0a c0b k0 c1a c1b k1 x0 alphaA alphaB gamma beta A n eta`) `<-voltage v>`: the modified Bouc-Wen MR damper (Spencer et al. 1997, Eq. 2.12-2.14) at a constant commanded voltage (seisfe; OpenSees has none)",
             not_yet: "a voltage commanded by a controller from Tcl (the library's controllers drive it)",
             build: mr_damper,
         },
         Entry {
             name: "seisfeElastomericBearing",
-            usage: "`iNode jNode (-epp k dy | -bilinear k dy b) -axial kAxial -shearDir d... -axialDir d <-orient ...>`: uncoupled elastic-perfectly-plastic (ElasticPP) or bilinear (Steel01) shear in each shear direction and an elastic axial spring, as a zeroLength (seisfe; Section 3.2.3)",
+            usage: "`iNode jNode` (`-epp k dy` or `-bilinear k dy b`) `-axial kAxial -shearDir d... -axialDir d <-orient ...>`: uncoupled elastic-perfectly-plastic (ElasticPP) or bilinear (Steel01) shear in each shear direction and an elastic axial spring, as a zeroLength (seisfe; Section 3.2.3)",
             not_yet: "",
             build: elastomeric_bearing,
         },
