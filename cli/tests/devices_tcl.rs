@@ -1,5 +1,5 @@
 //! The library's devices from Tcl under their seisfe names: `seisfeElastomericBearing`
-//! against the closed-form elastic-perfectly-plastic shear, `seisfeMRDamper` with the
+//! against the closed-form bilinear shear under a monotonic push, `seisfeMRDamper` with the
 //! parameters of Spencer et al. (1997) given either way, and their input errors; `nodeDisp`
 //! with `dof` 0 returns every DOF (as OpenSees).
 
@@ -8,7 +8,7 @@ mod common;
 const BEARING: &str = "model basic -ndm 2 -ndf 3
 node 1 0.0 0.0; node 2 0.0 0.0
 fix 1 1 1 1; fix 2 0 0 1
-element seisfeElastomericBearing 1 1 2 -epp 2000.0 0.01 -axial 1.0e6 -shearDir 1 -axialDir 2
+element seisfeElastomericBearing 1 1 2 -bilinear 2000.0 0.01 0.05 -axial 1.0e6 -shearDir 1 -axialDir 2
 timeSeries Linear 1
 pattern Plain 1 1 { load 2 1.0 0.0 0.0 }
 constraints Plain; numberer Plain; system BandGeneral
@@ -24,15 +24,22 @@ close $f
 ";
 
 #[test]
-fn elastomeric_bearing_shear_is_elastic_perfectly_plastic() {
+fn elastomeric_bearing_shear_is_bilinear() {
     let dir = common::scratch("bearing");
     let o = common::run_script(&dir, BEARING);
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
-    let (k, dy) = (2000.0, 0.01);
+    let (k, dy, b) = (2000.0, 0.01, 0.05);
     for r in common::rows(&dir.join("out.txt")) {
         let (u, lambda) = (r[0], r[1]);
-        let exact = (k * u).min(k * dy);
-        assert!((lambda - exact).abs() < 1e-9 * k * dy, "u {u}: {lambda} vs {exact}");
+        let exact = if u <= dy {
+            k * u
+        } else {
+            k * dy + b * k * (u - dy)
+        };
+        assert!(
+            (lambda - exact).abs() < 1e-9 * k * dy,
+            "u {u}: {lambda} vs {exact}"
+        );
         // nodeDisp 2 0 lists the 3 DOFs, the first being nodeDisp 2 1
         assert_eq!(r.len(), 5);
         assert_eq!(r[2], u);
@@ -73,7 +80,8 @@ puts $peak
 #[test]
 fn mr_damper_params_in_the_documented_order_equal_spencer_1997() {
     // Spencer et al. (1997) in N, cm, s, as printed in the paper
-    let printed = "-params 21.0 3.50 46.9 283.0 2.95 5.00 14.3 140.0 695.0 363.0 363.0 301.0 2.0 190.0";
+    let printed =
+        "-params 21.0 3.50 46.9 283.0 2.95 5.00 14.3 140.0 695.0 363.0 363.0 301.0 2.0 190.0";
     let a = mr_peak("-spencer1997", "mr-spencer");
     let b = mr_peak(printed, "mr-params");
     assert!(a > 0.0 && a.is_finite());
@@ -87,14 +95,23 @@ fn device_input_errors_name_the_element() {
     for (line, needle) in [
         ("element seisfeMRDamper 1 1 2 -spencer1997", "-dir"),
         ("element seisfeMRDamper 1 1 2 -dir 1", "-spencer1997"),
-        ("element seisfeElastomericBearing 1 1 2 -epp 1.0 0.1 -axial 10.0 -axialDir 1", "shear"),
-        ("element seisfeElastomericBearing 1 1 2 -axial 10.0 -shearDir 1 -axialDir 2", "-epp"),
+        (
+            "element seisfeElastomericBearing 1 1 2 -epp 1.0 0.1 -axial 10.0 -axialDir 1",
+            "shear",
+        ),
+        (
+            "element seisfeElastomericBearing 1 1 2 -axial 10.0 -shearDir 1 -axialDir 2",
+            "-epp",
+        ),
     ] {
         let dir = common::scratch("device-errors");
         let script = format!("model basic -ndm 2 -ndf 3\nnode 1 0 0; node 2 0 0\n{line}\n");
         let o = common::run_script(&dir, &script);
         let err = common::stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{err}");
-        assert!(err.contains("element seisfe") && err.contains(needle), "{line}: {err}");
+        assert!(
+            err.contains("element seisfe") && err.contains(needle),
+            "{line}: {err}"
+        );
     }
 }

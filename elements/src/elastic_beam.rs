@@ -96,8 +96,8 @@ impl MomentRelease {
             return; // already released
         }
         if let Some(k) = kept {
-            let condensed = kb[k * n + k] - kb[k * n + released] * kb[released * n + k]
-                / kb[released * n + released];
+            let condensed = kb[k * n + k]
+                - kb[k * n + released] * kb[released * n + k] / kb[released * n + released];
             kb[k * n + k] = condensed;
         } else {
             kb[j * n + j] = 0.0;

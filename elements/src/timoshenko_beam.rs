@@ -196,7 +196,13 @@ impl ElasticTimoshenkoBeam {
         let n = 6;
         let mut kl = [0.0; 144];
         put_pair(&mut kl, n, 0, 3, e * a / l, -e * a / l);
-        put_bending(&mut kl, n, [1, 2, 4, 5], bending_stiffness(e * iz, l, phi), 1.0);
+        put_bending(
+            &mut kl,
+            n,
+            [1, 2, 4, 5],
+            bending_stiffness(e * iz, l, phi),
+            1.0,
+        );
         let kg = (transf != GeomTransf::Linear).then(|| {
             let mut kg = [0.0; 144];
             put_bending(&mut kg, n, [1, 2, 4, 5], bending_geometric(l, phi), 1.0);
@@ -280,7 +286,15 @@ impl ElasticTimoshenkoBeam {
             }
         };
         let t = block_rotation::<12>(&axes);
-        Ok(Self::assemble(nodes, n, kl, None, rotation(&t), m, has_mass))
+        Ok(Self::assemble(
+            nodes,
+            n,
+            kl,
+            None,
+            rotation(&t),
+            m,
+            has_mass,
+        ))
     }
 
     fn assemble(
@@ -328,8 +342,8 @@ impl ElasticTimoshenkoBeam {
         if let Some(kg) = &self.kg {
             let mut g = [0.0; 12];
             mat_vec(kg, n, &ul[..n], &mut g[..n]);
-            for i in 0..n {
-                self.ql[i] += self.axial * g[i];
+            for (q, g) in self.ql[..n].iter_mut().zip(&g[..n]) {
+                *q += self.axial * g;
             }
         }
         for i in 0..n {
@@ -401,7 +415,10 @@ impl Element for ElasticTimoshenkoBeam {
             return Err(invalid(NAME, "trial displacement slice too short"));
         }
         if let Some(v) = trial.u[..self.n].iter().find(|v| !v.is_finite()) {
-            return Err(invalid(NAME, format!("trial displacement {v} is not finite")));
+            return Err(invalid(
+                NAME,
+                format!("trial displacement {v} is not finite"),
+            ));
         }
         self.set_displacement(trial.u);
         Ok(())

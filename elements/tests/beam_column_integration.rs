@@ -98,12 +98,26 @@ fn hinge_rules_match_opensees_points_and_weights() {
     let cases: [(HingeKind, &[f64], &[f64]); 4] = [
         (
             HingeKind::Radau,
-            &[0.0, 1.3333333333333333, 2.1690598923241495, 2.6309401076758503, 3.2, 4.0],
+            &[
+                0.0,
+                1.3333333333333333,
+                2.1690598923241495,
+                2.6309401076758503,
+                3.2,
+                4.0,
+            ],
             &[0.5, 1.5, 0.4, 0.4, 0.9, 0.3],
         ),
         (
             HingeKind::RadauTwo,
-            &[0.0, 0.3333333333333333, 1.1762395692965988, 3.023760430703401, 3.8, 4.0],
+            &[
+                0.0,
+                0.3333333333333333,
+                1.1762395692965988,
+                3.023760430703401,
+                3.8,
+                4.0,
+            ],
             &[0.125, 0.375, 1.6, 1.6, 0.225, 0.075],
         ),
         (
@@ -140,6 +154,9 @@ fn hinge_rules_refuse_hinges_that_leave_no_interior() {
     let r = BeamIntegration::hinge(HingeKind::Radau, 0.6, 0.5).unwrap();
     let e = r.at_length(4.0).unwrap_err().to_string();
     assert!(e.contains("HingeRadau") && e.contains("no interior"), "{e}");
-    assert!(BeamIntegration::hinge(HingeKind::Midpoint, 0.6, 0.5).unwrap().at_length(4.0).is_ok());
+    assert!(BeamIntegration::hinge(HingeKind::Midpoint, 0.6, 0.5)
+        .unwrap()
+        .at_length(4.0)
+        .is_ok());
     assert!(BeamIntegration::hinge(HingeKind::Endpoint, -0.1, 0.5).is_err());
 }

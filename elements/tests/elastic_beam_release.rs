@@ -21,11 +21,22 @@ const SEC3: ElasticSection3d = ElasticSection3d {
     j: 1.5e-3,
 };
 
-fn released_2d(transf: GeomTransf, release: MomentRelease, (e, a, iz): (f64, f64, f64)) -> ElasticBeamColumn {
+fn released_2d(
+    transf: GeomTransf,
+    release: MomentRelease,
+    (e, a, iz): (f64, f64, f64),
+) -> ElasticBeamColumn {
     let c: [&[f64]; 2] = [&[0.0, 0.0], &[3.0, 0.0]];
-    ElasticBeamColumn::new_2d(&N2, &c, 2, ElasticSection2d { e, a, iz }, transf, LineMass::None)
-        .unwrap()
-        .with_release_z(release)
+    ElasticBeamColumn::new_2d(
+        &N2,
+        &c,
+        2,
+        ElasticSection2d { e, a, iz },
+        transf,
+        LineMass::None,
+    )
+    .unwrap()
+    .with_release_z(release)
 }
 
 /// Stiffness of the free DOFs `free` of one element.
@@ -79,11 +90,19 @@ fn released_end_moments_are_zero_and_codes_map() {
 #[test]
 fn releasey_in_3d_releases_bending_about_local_y_only() {
     let c: [&[f64]; 2] = [&[0.0, 0.0, 0.0], &[4.0, 0.0, 0.0]];
-    let el = ElasticBeamColumn::new_3d(&N2, &c, 3, SEC3, GeomTransf::Linear, [0.0, 0.0, 1.0], LineMass::None)
-        .unwrap()
-        .with_release_z(MomentRelease::I)
-        .with_release_y(MomentRelease::J)
-        .unwrap();
+    let el = ElasticBeamColumn::new_3d(
+        &N2,
+        &c,
+        3,
+        SEC3,
+        GeomTransf::Linear,
+        [0.0, 0.0, 1.0],
+        LineMass::None,
+    )
+    .unwrap()
+    .with_release_z(MomentRelease::I)
+    .with_release_y(MomentRelease::J)
+    .unwrap();
     let k = tangent(&el);
     let l = 4.0;
     // local z = global Z (vecxz = Z), y = global Y: rotation about Z (dof 5, 11) is Iz

@@ -32,7 +32,12 @@ const S3: TimoshenkoSection3d = TimoshenkoSection3d {
     avz: 0.012,
 };
 
-fn beam2(c: [&[f64]; 2], s: TimoshenkoSection2d, t: GeomTransf, m: LineMass) -> ElasticTimoshenkoBeam {
+fn beam2(
+    c: [&[f64]; 2],
+    s: TimoshenkoSection2d,
+    t: GeomTransf,
+    m: LineMass,
+) -> ElasticTimoshenkoBeam {
     ElasticTimoshenkoBeam::new_2d(&N2, &c, 2, s, t, m).unwrap()
 }
 
@@ -40,14 +45,24 @@ fn tip(el: &dyn Element, p: &[f64]) -> Vec<f64> {
     let k = tangent(el);
     let ndf = el.ndf();
     let kr = DMatrix::from_fn(ndf, ndf, |i, j| k[(ndf + i, ndf + j)]);
-    kr.lu().solve(&DVector::from_column_slice(p)).unwrap().iter().copied().collect()
+    kr.lu()
+        .solve(&DVector::from_column_slice(p))
+        .unwrap()
+        .iter()
+        .copied()
+        .collect()
 }
 
 #[test]
 fn cantilever_2d_tip_deflection_has_the_shear_term() {
     let (l, p) = (2.0, 10.0);
     let (c, s) = (0.6, 0.8); // inclined, load perpendicular to the axis
-    let el = beam2([&[0.0, 0.0], &[l * c, l * s]], S2, GeomTransf::Linear, LineMass::None);
+    let el = beam2(
+        [&[0.0, 0.0], &[l * c, l * s]],
+        S2,
+        GeomTransf::Linear,
+        LineMass::None,
+    );
     let u = tip(&el, &[-p * s, p * c, 0.0]);
     let w = -u[0] * s + u[1] * c;
     let exact = p * l.powi(3) / (3.0 * S2.e * S2.iz) + p * l / (S2.g * S2.avy);
@@ -62,7 +77,16 @@ fn cantilever_3d_both_planes_and_twist() {
     let l = 2.5;
     // along global X, vecxz = Z: local y = Y, local z = Z
     let c: [&[f64]; 2] = [&[0.0, 0.0, 0.0], &[l, 0.0, 0.0]];
-    let el = ElasticTimoshenkoBeam::new_3d(&N2, &c, 3, S3, GeomTransf::Linear, [0.0, 0.0, 1.0], LineMass::None).unwrap();
+    let el = ElasticTimoshenkoBeam::new_3d(
+        &N2,
+        &c,
+        3,
+        S3,
+        GeomTransf::Linear,
+        [0.0, 0.0, 1.0],
+        LineMass::None,
+    )
+    .unwrap();
     let (py, pz, t) = (3.0, 5.0, 2.0);
     let u = tip(&el, &[0.0, py, pz, t, 0.0, 0.0]);
     let wy = py * l.powi(3) / (3.0 * S3.e * S3.iz) + py * l / (S3.g * S3.avy);
@@ -84,7 +108,11 @@ fn stiff_shear_gives_the_euler_bernoulli_element() {
         &N2,
         &c,
         2,
-        ElasticSection2d { e: S2.e, a: S2.a, iz: S2.iz },
+        ElasticSection2d {
+            e: S2.e,
+            a: S2.a,
+            iz: S2.iz,
+        },
         GeomTransf::Linear,
         LineMass::None,
     )
@@ -108,13 +136,27 @@ fn mass_moves_rho_l_rigidly_in_each_direction() {
         let mm = mass(&el);
         for d in 0..2 {
             let x: Vec<f64> = (0..6).map(|i| if i % 3 == d { 1.0 } else { 0.0 }).collect();
-            let total: f64 = (0..6).map(|i| (0..6).map(|j| x[i] * mm[(i, j)] * x[j]).sum::<f64>()).sum();
-            assert!((total - rho * l).abs() < 1e-12 * rho * l, "{m:?} dir {d}: {total}");
+            let total: f64 = (0..6)
+                .map(|i| (0..6).map(|j| x[i] * mm[(i, j)] * x[j]).sum::<f64>())
+                .sum();
+            assert!(
+                (total - rho * l).abs() < 1e-12 * rho * l,
+                "{m:?} dir {d}: {total}"
+            );
         }
     }
     // the consistent Euler-Bernoulli limit (phi -> 0) without rotary inertia is 156/420
-    let s = TimoshenkoSection2d { avy: 1e12, iz: 1e-12, ..S2 };
-    let el = beam2([&[0.0, 0.0], &[l, 0.0]], s, GeomTransf::Linear, LineMass::Consistent(rho));
+    let s = TimoshenkoSection2d {
+        avy: 1e12,
+        iz: 1e-12,
+        ..S2
+    };
+    let el = beam2(
+        [&[0.0, 0.0], &[l, 0.0]],
+        s,
+        GeomTransf::Linear,
+        LineMass::Consistent(rho),
+    );
     let mm = mass(&el);
     assert!((mm[(1, 1)] - 156.0 * rho * l / 420.0).abs() < 1e-9);
     assert!((mm[(2, 5)] + 3.0 * rho * l.powi(3) / 420.0).abs() < 1e-9);
@@ -123,17 +165,38 @@ fn mass_moves_rho_l_rigidly_in_each_direction() {
 #[test]
 fn bad_input_is_refused_with_the_element_named() {
     let c: [&[f64]; 2] = [&[0.0, 0.0], &[1.0, 0.0]];
-    let e = ElasticTimoshenkoBeam::new_2d(&N2, &c, 2, TimoshenkoSection2d { avy: 0.0, ..S2 }, GeomTransf::Linear, LineMass::None)
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("ElasticTimoshenkoBeam") && e.contains("Avy"), "{e}");
+    let e = ElasticTimoshenkoBeam::new_2d(
+        &N2,
+        &c,
+        2,
+        TimoshenkoSection2d { avy: 0.0, ..S2 },
+        GeomTransf::Linear,
+        LineMass::None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("ElasticTimoshenkoBeam") && e.contains("Avy"),
+        "{e}"
+    );
     let c3: [&[f64]; 2] = [&[0.0, 0.0, 0.0], &[1.0, 0.0, 0.0]];
-    let e = ElasticTimoshenkoBeam::new_3d(&N2, &c3, 3, S3, GeomTransf::PDelta, [0.0, 0.0, 1.0], LineMass::None)
-        .unwrap_err()
-        .to_string();
+    let e = ElasticTimoshenkoBeam::new_3d(
+        &N2,
+        &c3,
+        3,
+        S3,
+        GeomTransf::PDelta,
+        [0.0, 0.0, 1.0],
+        LineMass::None,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("Linear"), "{e}");
     let zero: [&[f64]; 2] = [&[1.0, 1.0], &[1.0, 1.0]];
-    assert!(ElasticTimoshenkoBeam::new_2d(&N2, &zero, 2, S2, GeomTransf::Linear, LineMass::None).is_err());
+    assert!(
+        ElasticTimoshenkoBeam::new_2d(&N2, &zero, 2, S2, GeomTransf::Linear, LineMass::None)
+            .is_err()
+    );
 }
 
 #[test]

@@ -37,9 +37,7 @@ pub fn node_value_cmd(s: &mut Session, a: &mut Args, name: &str) -> Result<Reply
     let idx = d.node_idx(node, name).ctx(name)?;
     let ndf = d.node(idx).ndf;
     let values = match dof {
-        Some(k) if k > ndf => {
-            return Err(a.error(format!("dof must be in 1..={ndf}, got {k}")))
-        }
+        Some(k) if k > ndf => return Err(a.error(format!("dof must be in 1..={ndf}, got {k}"))),
         Some(k) => vec![node_value(d, what, node, k - 1).ctx(name)?],
         None => (0..ndf)
             .map(|k| node_value(d, what, node, k))

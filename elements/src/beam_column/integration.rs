@@ -80,7 +80,11 @@ enum Rule {
     /// Points and weights in natural coordinates, independent of the length.
     Fixed { points: Vec<f64>, weights: Vec<f64> },
     /// A plastic-hinge rule with hinge lengths `lp_i`, `lp_j`.
-    Hinge { kind: HingeKind, lp_i: f64, lp_j: f64 },
+    Hinge {
+        kind: HingeKind,
+        lp_i: f64,
+        lp_j: f64,
+    },
 }
 
 /// An integration rule along the element, in natural coordinates.
@@ -222,11 +226,25 @@ impl BeamIntegration {
         let interior = ([mid - g, mid + g], [half, half]);
         let (points, weights) = match kind {
             HingeKind::Radau => (
-                vec![0.0, 8.0 / 3.0 * a, interior.0[0], interior.0[1], 1.0 - 8.0 / 3.0 * b, 1.0],
+                vec![
+                    0.0,
+                    8.0 / 3.0 * a,
+                    interior.0[0],
+                    interior.0[1],
+                    1.0 - 8.0 / 3.0 * b,
+                    1.0,
+                ],
                 vec![a, 3.0 * a, half, half, 3.0 * b, b],
             ),
             HingeKind::RadauTwo => (
-                vec![0.0, 2.0 / 3.0 * a, interior.0[0], interior.0[1], 1.0 - 2.0 / 3.0 * b, 1.0],
+                vec![
+                    0.0,
+                    2.0 / 3.0 * a,
+                    interior.0[0],
+                    interior.0[1],
+                    1.0 - 2.0 / 3.0 * b,
+                    1.0,
+                ],
                 vec![0.25 * a, 0.75 * a, half, half, 0.75 * b, 0.25 * b],
             ),
             HingeKind::Midpoint => (

@@ -8,8 +8,8 @@ use crate::error::Error;
 use crate::table::{ElementFactory, Entry};
 use seisfe_elements::{
     BeamIntegration, DispBeamColumn, ElasticBeamColumn, ElasticSection2d, ElasticSection3d,
-    ForceBeamColumn, LineMass, LinkOptions, MomentRelease, Orientation, Truss, TrussGeometry, TwoNodeLink,
-    ZeroLength, ZeroLengthSection,
+    ForceBeamColumn, LineMass, LinkOptions, MomentRelease, Orientation, Truss, TrussGeometry,
+    TwoNodeLink, ZeroLength, ZeroLengthSection,
 };
 use seisfe_kernel::{Element, ElementError, UniaxialMaterial};
 

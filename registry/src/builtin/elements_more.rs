@@ -116,7 +116,10 @@ fn timoshenko(
 
 /// `-params` of `seisfeMRDamper`, in the order of [`MrDamperParams`].
 fn mr_params(a: &mut Args) -> Result<MrDamperParams, Error> {
-    let v = a.f64s("c0a c0b k0 c1a c1b k1 x0 alphaA alphaB gamma beta A n eta", 14)?;
+    let v = a.f64s(
+        "c0a c0b k0 c1a c1b k1 x0 alphaA alphaB gamma beta A n eta",
+        14,
+    )?;
     Ok(MrDamperParams {
         c0a: v[0],
         c0b: v[1],
@@ -164,7 +167,16 @@ fn mr_damper(cx: &mut dyn BuildContext, a: &mut Args, tag: u32) -> Result<Box<dy
     }
     let voltage = VoltageCommand::new(volts);
     built(
-        MrDamper::new(&n.idx, &n.coord_refs(), n.ndm, n.ndf, dir, orient, params, voltage),
+        MrDamper::new(
+            &n.idx,
+            &n.coord_refs(),
+            n.ndm,
+            n.ndf,
+            dir,
+            orient,
+            params,
+            voltage,
+        ),
         tag,
         a,
     )
@@ -195,7 +207,11 @@ fn elastomeric_bearing(
             }
             "-axial" => axial_k = Some(a.f64("kAxial")?),
             "-shearDir" => {
-                shear_dirs = a.tags("shearDir")?.into_iter().map(|d| d as usize).collect()
+                shear_dirs = a
+                    .tags("shearDir")?
+                    .into_iter()
+                    .map(|d| d as usize)
+                    .collect()
             }
             "-axialDir" => axial_dir = Some(a.usize("axialDir")?),
             "-orient" => orient = orientation(a, n.ndm)?,
@@ -207,7 +223,15 @@ fn elastomeric_bearing(
     let axial_dir = axial_dir.ok_or_else(|| a.error("missing -axialDir"))?;
     let bearing = ElastomericBearing { shear, axial_k };
     built(
-        bearing.element(&n.idx, &n.coord_refs(), n.ndm, n.ndf, &shear_dirs, axial_dir, orient),
+        bearing.element(
+            &n.idx,
+            &n.coord_refs(),
+            n.ndm,
+            n.ndf,
+            &shear_dirs,
+            axial_dir,
+            orient,
+        ),
         tag,
         a,
     )

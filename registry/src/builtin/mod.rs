@@ -13,7 +13,10 @@ impl Registry {
     /// Every built-in element, uniaxial material and section.
     pub fn builtin() -> Self {
         let mut r = Registry::empty();
-        for e in elements::entries().into_iter().chain(elements_more::entries()) {
+        for e in elements::entries()
+            .into_iter()
+            .chain(elements_more::entries())
+        {
             r.add_element(e);
         }
         for m in materials::entries() {
