@@ -85,17 +85,16 @@ impl Frame {
         Ok(&u[..self.ndof])
     }
 
-    /// `GlobalForce`, `LocalForce` (end forces in the current local axes), `Deformation`
-    /// (basic deformations) and `Named("basicForce")` (basic forces `q`).
+    /// `GlobalForce`, `LocalForce` (end forces from the basic forces, as OpenSees's
+    /// `localForce`: no P-Delta shear), `Deformation` (basic deformations) and
+    /// `Named("basicForce")` (basic forces `q`).
     pub(crate) fn response(&self, q: &[f64], query: &Response) -> Option<Vec<f64>> {
         match query {
             Response::GlobalForce => Some(self.force[..self.ndof].to_vec()),
-            Response::LocalForce => {
-                let mut local = vec![0.0; self.ndof];
-                self.transf
-                    .local_force(&self.force[..self.ndof], &mut local);
-                Some(local)
-            }
+            Response::LocalForce => Some(crate::transform::local_force_from_basic(
+                &q[..self.nb],
+                self.transf.initial_length(),
+            )),
             Response::Deformation => Some(self.transf.basic_deformation().to_vec()),
             Response::Named(n) if n == "basicForce" => Some(q[..self.nb].to_vec()),
             _ => None,
@@ -170,9 +169,10 @@ impl Stations {
                 ),
             ));
         }
+        let (points, weights) = integration.at_length(length)?;
         let mut interp = Vec::with_capacity(n);
         let mut order = Vec::with_capacity(n);
-        for (s, &xi) in sections.iter().zip(integration.points()) {
+        for (s, &xi) in sections.iter().zip(&points) {
             if s.order() == 0 || s.order() > 6 {
                 return Err(invalid(
                     element,
@@ -184,8 +184,8 @@ impl Stations {
         }
         Ok(Self {
             sections,
-            xi: integration.points().to_vec(),
-            wl: integration.weights().iter().map(|w| w * length).collect(),
+            xi: points,
+            wl: weights.iter().map(|w| w * length).collect(),
             interp,
             order,
         })
