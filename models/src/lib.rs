@@ -16,6 +16,7 @@
 //!   design, tuning);
 //! * [`fiber_wall`]: the RC wall of `reference/fiber_cyclic`;
 //! * [`wall9`], [`rocking_wall`]: the 9-story RC wall of Section 5.3, fixed and rocking;
+//! * [`wall_frame`]: the 9-story rocking wall-frame building of Section 5.4 and its records;
 //! * [`excitation`]: ground motions as time series and load patterns.
 #![warn(missing_docs)]
 // Index loops over several arrays at once read like the equations they implement.
@@ -33,6 +34,7 @@ pub mod rocking_wall;
 pub mod shear8_control;
 pub mod shear_building;
 pub mod wall9;
+pub mod wall_frame;
 
 pub use error::Error;
 pub use frame::{grid_frame_3d, MemberProps, PlaneFrame};

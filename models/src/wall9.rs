@@ -33,11 +33,21 @@ const G_IN: f64 = 386.089;
 /// Rayleigh damping ratio (Section 5.4.1: 5 % in modes 1 and 9).
 const ZETA: f64 = 0.05;
 
+/// Area of one #11 bar (in²).
+pub const BAR_11: f64 = 1.56;
+
 /// The wall section: boundary elements 36 in long at both ends (confined core
 /// 34.5 x 15 in, 1.5 in cover), 10 #11 per boundary element (5 per face, 8 in apart), the web
 /// with #5 bars at 12 in on both faces; the fiber section aggregated with the Eq. 5.1 shear
 /// spring (`G_eff = 0.04 E_c`, `kappa_s = 5/6`, `A_cv = 240 x 18 in^2`).
 pub fn section() -> Result<SectionAggregator, Error> {
+    section_with_boundary_steel(BAR_11)
+}
+
+/// The [`section`] with `bar_area` (in²) at each of the 10 boundary-bar positions of a
+/// boundary element instead of one #11 (e.g. `3 x 1.56` for the 30 #11 per boundary element
+/// of Appendix A.3, lumped three to a position).
+pub fn section_with_boundary_steel(bar_area: f64) -> Result<SectionAggregator, Error> {
     let mut fibers = Vec::new();
     let mut rect = |tag: u32, ny: usize, i: (f64, f64), j: (f64, f64)| {
         let patch = Patch::rect(ny, 1, i, j)?;
@@ -61,7 +71,7 @@ pub fn section() -> Result<SectionAggregator, Error> {
         for k in 0..5 {
             for z in [-zb, zb] {
                 let y = s * (half - 3.0 - 8.0 * k as f64);
-                fibers.push(Fiber::new(y, z, 1.56, material(3)?)?);
+                fibers.push(Fiber::new(y, z, bar_area, material(3)?)?);
             }
         }
     }

@@ -2,7 +2,8 @@
 //!
 //! Ground motions for seisfe: PEER AT2 and column readers ([`read`]), the [`GroundMotion`]
 //! record with OpenSees `PathSeries` interpolation, generated [`pulses`], integration and
-//! baseline correction, intensity measures and elastic response spectra.
+//! baseline correction, intensity measures, elastic response spectra and the rotation of two
+//! horizontal components to fault-normal / fault-parallel ([`rotation`]).
 //!
 //! Everything that drives an analysis implements [`Excitation`] (ground acceleration in
 //! m/s² at time t), so solvers take `&dyn Excitation`.
@@ -27,6 +28,7 @@ mod lstsq;
 mod motion;
 pub mod pulses;
 pub mod read;
+pub mod rotation;
 pub mod spectrum;
 mod units;
 

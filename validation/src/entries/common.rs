@@ -1,5 +1,5 @@
 //! Helpers that several entries share: the no-motion excitation, comparisons with the analytical rocking block, the passive designs
-//! of Table 2.4 and the checks of the rocking-wall figures. Entries import from here, never
+//! of Table 2.4, the checks of the rocking-wall figures and the runs of the wall-frame building. Entries import from here, never
 //! from each other.
 
 use crate::registry::{Entry, RunOptions, ValidationError};
@@ -7,6 +7,9 @@ use crate::report::{Check, Outcome, Plot, Status};
 use faer::Mat;
 use seisfe::kernel::TrigSeries;
 use seisfe::models::rocking_wall::Run;
+use seisfe::models::wall_frame::{
+    Base, Response as WallFrameResponse, RockingBase, TransientSettings, WallFrame, WallFrameParams,
+};
 use seisfe::models::shear8_control::{peaks, run_fe, History, Stories};
 use seisfe::motions::pulses::TypeA;
 use seisfe::motions::{Excitation, GroundMotion};
@@ -406,5 +409,103 @@ pub(super) fn inputs(t_end: f64, quick: bool) -> serde_json::Value {
         "newmark_beta": "(gamma + 1/2)^2 / 4",
         "duration_s": t_end,
         "quick": quick,
+    })
+}
+
+// --- the 9-story wall-frame building of Section 5.4 (fig5.20-fig5.29, table5.6) ----------
+
+/// The fixed-base and the rocking building under one motion.
+pub(super) struct WallFramePair {
+    /// Fixed base.
+    pub fixed: WallFrameResponse,
+    /// Free to rock.
+    pub rocking: WallFrameResponse,
+    /// Periods of the first modes of the fixed-base model (s).
+    pub periods: Vec<f64>,
+    /// Wall time of the two analyses (s, run side by side).
+    pub seconds: f64,
+}
+
+/// The wall-frame's parameters with a fixed or a rocking base (the defaults of
+/// [`WallFrameParams`], `RockingBase::default()`).
+pub(super) fn wall_frame_params(rocking: bool) -> WallFrameParams {
+    WallFrameParams {
+        base: if rocking {
+            Base::Rocking(RockingBase::default())
+        } else {
+            Base::Fixed
+        },
+        ..WallFrameParams::default()
+    }
+}
+
+/// Builds and runs one base condition.
+pub(super) fn wall_frame_run(
+    rocking: bool,
+    motion: &GroundMotion,
+    scale: f64,
+    settings: &TransientSettings,
+) -> Result<(WallFrameResponse, Vec<f64>), ValidationError> {
+    let mut model = WallFrame::build(&wall_frame_params(rocking))?;
+    let r = model.run(motion, scale, settings)?;
+    Ok((r, model.periods))
+}
+
+/// Both base conditions under `motion` x `scale`, side by side on two threads.
+pub(super) fn wall_frame_pair(
+    motion: &GroundMotion,
+    scale: f64,
+    settings: &TransientSettings,
+) -> Result<WallFramePair, ValidationError> {
+    let start = std::time::Instant::now();
+    let (fixed, rocking) = rayon::join(
+        || wall_frame_run(false, motion, scale, settings),
+        || wall_frame_run(true, motion, scale, settings),
+    );
+    let (fixed, periods) = fixed?;
+    Ok(WallFramePair {
+        fixed,
+        rocking: rocking?.0,
+        periods,
+        seconds: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// The inputs every wall-frame entry reports: every choice the text leaves open.
+pub(super) fn wall_frame_inputs() -> serde_json::Value {
+    let p = WallFrameParams::default();
+    let rb = RockingBase::default();
+    let member = |m: &seisfe::models::wall_frame::RcMember| {
+        format!(
+            "{} x {} in (width x depth), {} bars {:?} (count, offset from centre in), cover {} in to bar centres, {} core fiber layers; As = {:.2} in^2 ({:.2} %)",
+            m.b,
+            m.h,
+            match m.bar {
+                seisfe::models::wall_frame::Bar::No6 => "#6",
+                seisfe::models::wall_frame::Bar::No8 => "#8",
+            },
+            m.layers,
+            m.cover,
+            m.core_fibers,
+            m.steel_area(),
+            100.0 * m.steel_area() / m.gross_area()
+        )
+    };
+    json!({
+        "units": "kip, in, s",
+        "geometry": format!("9 stories x {} in; SMF of {} bays x {} in (columns at x = 0..{}); wall centreline at x = -{} in (our layout: beside the first column line, Fig. 5.19)", p.story_height, p.bays, p.bay, p.bay * p.bays as f64, p.link_length),
+        "link": format!("per floor an elastic truss pinned to the wall node and the first column's node, E = 29000 ksi, A = {} in^2 (our choice: horizontal force only, lets the wall uplift)", p.link_area),
+        "wall": format!("the Section 5.3 wall (wall9 section: BE 36 in, confined core, #5 web bars at 12 in, Eq. 5.1 shear spring) with {} in^2 at each of the 10 boundary-bar positions (A.3: 30 #11 per boundary element); forceBeamColumn Lobatto {}, PDelta, 1 per story", p.wall_boundary_bar_area, p.wall_points),
+        "beams": member(&p.beam),
+        "exterior_columns": member(&p.exterior_column),
+        "interior_columns": member(&p.interior_column),
+        "frame_elements": format!("forceBeamColumn Lobatto {}, beams Linear, columns PDelta; rigid beam-column joints", p.frame_points),
+        "member_design": "our design (Figs. 5.17-5.18 are not in the text): axial strength phi Pn,max >= 1.2 D + 1.6 L (interior 1159 kip vs 2132 kip, exterior 607 vs 1572), strong column / weak beam (sum Mnc > 1.2 sum Mnb), ASCE 7 drift Cd delta_e <= 2 % under A.3's equivalent lateral forces (models crate test)",
+        "materials": "Tables 5.3-5.4: Steel02 #6 (65, 29000, 0.01, 16), #8 (65, 29000, 0.01, 17), #11 (70, 29000, 0.01, 18), #5 (65, 29000, 0.01, 15), cR1 0.925, cR2 0.15; Concrete02 confined (-7.5, -0.00372, -1.5, -0.0186, 0.1, 0.5, 416.667), unconfined (-5, -0.00248, -1, -0.00496, 0.1, 0.5, 416.667)",
+        "gravity": format!("wall per floor: D = {:.1} kip (A.3: 2841 / 9), L = {} kip (23.1 psf reduced); columns: D = 135 psf and L = 50 psf reduced by ASCE 7 4.8.1 (K_LL = 4) on {} ft x half a bay each side; analysis load D + {} L as nodal loads; mass D / g at the floor nodes (our choice of the columns' tributary and of the combination)", p.wall_dead, p.wall_live, p.tributary_width_ft, p.live_factor),
+        "rocking_base": format!("two ZeroLengthImpactRocking (one per pivot), r = {} (text 0.8-0.9), Cp = {} k-in/(rad s) (text 850-1500), thetadot_min = {} rad/s (our choice), m_r = wall mass sum D / g at h = 648 in, b = 120 in; rotational spring ElasticBilin(W b / theta_y, 0, theta_y = {}), W = wall gravity load; dI_o = 4/3 m b^2 over the wall nodes (Section 5.3's impact model)", rb.r, rb.cp, rb.thetadot_min, rb.theta_y),
+        "damping": "Rayleigh 5 % in modes 1 and 9 of each model (mass + initial stiffness; springs, links and impact elements take none)",
+        "analysis": "Newmark average acceleration, Newton, NormDispIncr 1e-6 in (fallbacks KrylovNewton, NewtonLineSearch, 4 halvings)",
+        "outputs": "exterior column = the far column line (x = 1200 in), interior = the middle line (x = 600 in); drift of the rocking model = story drift ratio minus the rocking rotation theta (Fig. 5.27); column base shear = sum over the five first-story columns; wall base moment and curvature at the first integration point of the first wall element",
     })
 }

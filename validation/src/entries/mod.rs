@@ -21,6 +21,7 @@ mod fig4_43;
 mod fig5_11;
 mod fig5_14;
 mod fig5_2;
+mod fig5_20;
 mod fig5_4;
 mod fig5_6;
 mod fig5_8;
@@ -28,6 +29,7 @@ mod table2_3;
 mod table2_4;
 mod table3_1;
 mod table3_2;
+mod table5_6;
 
 use crate::registry::Entry;
 
@@ -60,6 +62,8 @@ pub fn all() -> Vec<Entry> {
         fig5_8::entries(),
         fig5_11::entries(),
         fig5_14::entries(),
+        fig5_20::entries(),
+        table5_6::entries(),
     ]
     .into_iter()
     .flatten()
