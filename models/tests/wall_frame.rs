@@ -91,7 +91,7 @@ fn rocking_base_has_the_fixed_base_periods_before_uplift() {
 
 #[test]
 fn drift_under_appendix_a3_equivalent_lateral_forces_meets_asce_7() {
-    // A.3's F_x (kip) for W = 4965 kip, scaled to this model's seismic weight
+    // A.3's F_x (kip) for W = 4965 kip and C_s = 0.143, scaled to this model's seismic weight
     let fx = [14.0, 29.0, 45.0, 61.0, 78.0, 95.0, 112.0, 130.0, 147.0];
     let p = WallFrameParams::default();
     let mut wf = WallFrame::build(&p).unwrap();
@@ -100,7 +100,10 @@ fn drift_under_appendix_a3_equivalent_lateral_forces_meets_asce_7() {
         w += p.stories as f64 * column_loads(&p, line).0;
     }
     w += p.stories as f64 * p.wall_dead;
-    let scale = w / 4965.0;
+    // ASCE 7-10 12.8.6.2: drift forces from the computed period, C_s = S_D1 / (T R / I)
+    // (S_D1 = 0.9 g, R = 7), not above A.3's 0.143, not below 0.5 S_1 / (R / I) = 0.064
+    let cs = (0.9 / (wf.periods[0] * 7.0)).clamp(0.064, 0.143);
+    let scale = w / 4965.0 * cs / 0.143;
     let d = &mut wf.domain;
     let loads = (1..=p.stories)
         .map(|k| d.nodal_load(WallFrame::column_node(0, k), &[fx[k - 1] * scale, 0.0, 0.0]))

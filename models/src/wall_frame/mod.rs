@@ -96,8 +96,9 @@ impl Default for RockingBase {
 /// * wall: [`crate::wall9`]'s section with 30 #11 per boundary element (A.3: `A_s = 46.8` in²,
 ///   lumped three bars to each of its 10 bar positions), one force-based element per story,
 ///   Lobatto 5 (Section 5.3), P-Delta;
-/// * frame members (our design, Figs. 5.17-5.18 not in the text): beams 16 x 20 in (A.3's beam
-///   self-weight), 6 #6 top and 4 #6 bottom; exterior columns 24 x 24 in with 12 #8; interior
+/// * frame members (our design, Figs. 5.17-5.18 not in the text): beams 16 x 24 in (A.3's beam
+///   self-weight assumes 16 x 20 in; 24 in deep to meet the ASCE 7 drift limit, which the
+///   20-in beams miss by 4 %), 6 #6 top and 4 #6 bottom; exterior columns 24 x 24 in with 12 #8; interior
 ///   columns 28 x 28 in with 16 #8; 2.5 in cover to the bar centres; force-based elements with
 ///   Lobatto 3 (beams linear, columns P-Delta); 6 core fiber layers;
 /// * gravity (A.3): on the wall, per floor, its tributary dead load `2841 / 9 = 315.7` kip
@@ -181,10 +182,10 @@ impl Default for WallFrameParams {
             live_factor: 0.5,
             beam: RcMember {
                 b: 16.0,
-                h: 20.0,
+                h: 24.0,
                 cover: 2.5,
                 bar: Bar::No6,
-                layers: vec![(6, 10.0 - 2.5), (4, -(10.0 - 2.5))],
+                layers: vec![(6, 12.0 - 2.5), (4, -(12.0 - 2.5))],
                 core_fibers: 6,
             },
             exterior_column: col(

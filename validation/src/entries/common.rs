@@ -451,14 +451,25 @@ pub(super) fn wall_frame_run(
     Ok((r, model.periods))
 }
 
-/// Both base conditions under `motion` x `scale`, side by side on two threads.
+/// A rayon pool of its own for an ensemble of wall-frame analyses, one thread per core: the
+/// models' eigen analysis hands work to the global pool (faer), which must stay free while
+/// the ensemble's threads wait for it.
+pub(super) fn ensemble_pool() -> Result<rayon::ThreadPool, ValidationError> {
+    let n = std::thread::available_parallelism().map_or(1, |n| n.get());
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .map_err(|e| ValidationError::Other(format!("ensemble thread pool: {e}")))
+}
+
+/// Both base conditions under `motion` x `scale`, side by side ([`ensemble_pool`]).
 pub(super) fn wall_frame_pair(
     motion: &GroundMotion,
     scale: f64,
     settings: &TransientSettings,
 ) -> Result<WallFramePair, ValidationError> {
     let start = std::time::Instant::now();
-    let (fixed, rocking) = rayon::join(
+    let (fixed, rocking) = ensemble_pool()?.join(
         || wall_frame_run(false, motion, scale, settings),
         || wall_frame_run(true, motion, scale, settings),
     );
@@ -500,7 +511,7 @@ pub(super) fn wall_frame_inputs() -> serde_json::Value {
         "exterior_columns": member(&p.exterior_column),
         "interior_columns": member(&p.interior_column),
         "frame_elements": format!("forceBeamColumn Lobatto {}, beams Linear, columns PDelta; rigid beam-column joints", p.frame_points),
-        "member_design": "our design (Figs. 5.17-5.18 are not in the text): axial strength phi Pn,max >= 1.2 D + 1.6 L (interior 1159 kip vs 2132 kip, exterior 607 vs 1572), strong column / weak beam (sum Mnc > 1.2 sum Mnb), ASCE 7 drift Cd delta_e <= 2 % under A.3's equivalent lateral forces (models crate test)",
+        "member_design": "our design (Figs. 5.17-5.18 are not in the text): axial strength phi Pn,max >= 1.2 D + 1.6 L (interior 1159 kip vs 2132 kip, exterior 607 vs 1572), strong column / weak beam (sum Mnc > 1.2 sum Mnb), ASCE 7 drift Cd delta_e <= 2 % under A.3's equivalent lateral forces with C_s from the computed period (12.8.6.2; 1.97 %, models crate test); beams 24 in deep instead of A.3's 20 in (which miss the drift limit by 4 %)",
         "materials": "Tables 5.3-5.4: Steel02 #6 (65, 29000, 0.01, 16), #8 (65, 29000, 0.01, 17), #11 (70, 29000, 0.01, 18), #5 (65, 29000, 0.01, 15), cR1 0.925, cR2 0.15; Concrete02 confined (-7.5, -0.00372, -1.5, -0.0186, 0.1, 0.5, 416.667), unconfined (-5, -0.00248, -1, -0.00496, 0.1, 0.5, 416.667)",
         "gravity": format!("wall per floor: D = {:.1} kip (A.3: 2841 / 9), L = {} kip (23.1 psf reduced); columns: D = 135 psf and L = 50 psf reduced by ASCE 7 4.8.1 (K_LL = 4) on {} ft x half a bay each side; analysis load D + {} L as nodal loads; mass D / g at the floor nodes (our choice of the columns' tributary and of the combination)", p.wall_dead, p.wall_live, p.tributary_width_ft, p.live_factor),
         "rocking_base": format!("two ZeroLengthImpactRocking (one per pivot), r = {} (text 0.8-0.9), Cp = {} k-in/(rad s) (text 850-1500), thetadot_min = {} rad/s (our choice), m_r = wall mass sum D / g at h = 648 in, b = 120 in; rotational spring ElasticBilin(W b / theta_y, 0, theta_y = {}), W = wall gravity load; dI_o = 4/3 m b^2 over the wall nodes (Section 5.3's impact model)", rb.r, rb.cp, rb.thetadot_min, rb.theta_y),

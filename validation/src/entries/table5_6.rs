@@ -14,7 +14,7 @@
 //! record as one ensemble over all cores (rayon). Groups as the text: rows with printed θ/α > 5 % (the
 //! bold rows of Table 5.5: 2, 5, 9, 11, 12, 13, 14) and the others.
 
-use super::common::{wall_frame_inputs, wall_frame_run};
+use super::common::{ensemble_pool, wall_frame_inputs, wall_frame_run};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use rayon::prelude::*;
@@ -129,16 +129,18 @@ fn run(o: &RunOptions) -> Result<Outcome, ValidationError> {
     let jobs: Vec<(usize, bool)> = (0..cases.len())
         .flat_map(|i| [(i, false), (i, true)])
         .collect();
-    let results: Vec<Result<Peaks, String>> = jobs
-        .par_iter()
-        .map(|&(i, rocking)| {
-            let (_, _, _, w, dt) = &cases[i];
-            let settings = TransientSettings::new(*dt, (w.npts() - 1) as f64 * w.dt());
-            wall_frame_run(rocking, w, 1.0, &settings)
-                .map(|(r, _)| r.peaks())
-                .map_err(|e| e.to_string())
-        })
-        .collect();
+    let pool = ensemble_pool()?;
+    let results: Vec<Result<Peaks, String>> = pool.install(|| {
+        jobs.par_iter()
+            .map(|&(i, rocking)| {
+                let (_, _, _, w, dt) = &cases[i];
+                let settings = TransientSettings::new(*dt, (w.npts() - 1) as f64 * w.dt());
+                wall_frame_run(rocking, w, 1.0, &settings)
+                    .map(|(r, _)| r.peaks())
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
+    });
     let seconds = start.elapsed().as_secs_f64();
     let mut rows = Vec::new();
     for (i, (rec, angle, pga, w, _)) in cases.iter().enumerate() {
@@ -223,7 +225,7 @@ fn run(o: &RunOptions) -> Result<Outcome, ValidationError> {
     inputs["window"] = json!(if o.quick { format!("quick: rows {QUICK_ROWS:?}, {QUICK_T} s from 5 % Arias intensity") } else { format!("{LEAD} s before 5 % to {TAIL} s after 95 % of the Arias intensity") });
     inputs["missing"] = json!(missing);
     inputs["ratios"] = json!("rocking / fixed base of: peak theta / alpha (alpha = atan(120 / 648)); peak exterior-column interstory drift (rocking: minus theta); peak wall base moment; peak sum of the column base shears; peak total roof acceleration of the exterior column");
-    inputs["ensemble"] = json!(format!("{} analyses on {} threads (rayon), {seconds:.1} s", jobs.len(), rayon::current_num_threads()));
+    inputs["ensemble"] = json!(format!("{} analyses on {} threads (rayon), {seconds:.1} s", jobs.len(), pool.current_num_threads()));
     inputs["quick"] = json!(o.quick);
     Ok(Outcome {
         inputs,
