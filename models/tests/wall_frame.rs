@@ -43,7 +43,11 @@ fn columns_carry_the_factored_gravity_load() {
     for (line, member) in [(0, &p.exterior_column), (2, &p.interior_column)] {
         let (d, l) = column_loads(&p, line);
         let pu = p.stories as f64 * (1.2 * d + 1.6 * l);
-        assert!(pu < phi_pn_max(member), "line {line}: Pu {pu} vs {}", phi_pn_max(member));
+        assert!(
+            pu < phi_pn_max(member),
+            "line {line}: Pu {pu} vs {}",
+            phi_pn_max(member)
+        );
         let rho = member.steel_area() / member.gross_area();
         assert!((0.01..=0.06).contains(&rho), "ACI 21.6.3.1: rho = {rho}");
     }
@@ -65,7 +69,10 @@ fn gravity_is_in_equilibrium_with_the_base_reactions() {
         total += p.stories as f64 * (p.wall_dead + p.live_factor * p.wall_live);
         let mut reactions = 0.0;
         for line in 0..=p.bays {
-            reactions += wf.domain.node_reaction(WallFrame::column_node(line, 0), 1).unwrap();
+            reactions += wf
+                .domain
+                .node_reaction(WallFrame::column_node(line, 0), 1)
+                .unwrap();
         }
         reactions += wf.domain.node_reaction(WallFrame::wall_node(0), 1).unwrap();
         assert!(
@@ -86,7 +93,12 @@ fn rocking_base_has_the_fixed_base_periods_before_uplift() {
     // the rigid-plastic spring (theta_y = 1e-5) holds the base; only the rotational mass
     // dI_o of the rocking block differs
     let rel = (rocking.periods[0] - fixed.periods[0]) / fixed.periods[0];
-    assert!(rel.abs() < 0.02, "T1 {} vs {}", rocking.periods[0], fixed.periods[0]);
+    assert!(
+        rel.abs() < 0.02,
+        "T1 {} vs {}",
+        rocking.periods[0],
+        fixed.periods[0]
+    );
 }
 
 #[test]

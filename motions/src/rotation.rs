@@ -79,8 +79,10 @@ impl HorizontalPair {
                 return Ok(g);
             }
             let meta = g.metadata().clone();
-            Ok(GroundMotion::new(g.dt(), g.accelerations()[..n].to_vec(), g.units())?
-                .with_metadata(meta))
+            Ok(
+                GroundMotion::new(g.dt(), g.accelerations()[..n].to_vec(), g.units())?
+                    .with_metadata(meta),
+            )
         };
         Ok(Self {
             first: cut(first)?,

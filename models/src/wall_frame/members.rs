@@ -91,11 +91,20 @@ impl RcMember {
         // core, then the cover strips above and below, then the side covers (z only sets
         // the areas: the section is planar)
         fibers.extend(Patch::rect(self.core_fibers, 1, (-yc, -zc), (yc, zc))?.fibers(confined));
-        fibers.extend(Patch::rect(1, 1, (yc, -b / 2.0), (h / 2.0, b / 2.0))?.fibers(unconfined.clone()));
-        fibers.extend(Patch::rect(1, 1, (-h / 2.0, -b / 2.0), (-yc, b / 2.0))?.fibers(unconfined.clone()));
         fibers.extend(
-            Patch::rect(self.core_fibers, 1, (-yc, -b / 2.0), (yc, -b / 2.0 + 2.0 * c))?
-                .fibers(unconfined),
+            Patch::rect(1, 1, (yc, -b / 2.0), (h / 2.0, b / 2.0))?.fibers(unconfined.clone()),
+        );
+        fibers.extend(
+            Patch::rect(1, 1, (-h / 2.0, -b / 2.0), (-yc, b / 2.0))?.fibers(unconfined.clone()),
+        );
+        fibers.extend(
+            Patch::rect(
+                self.core_fibers,
+                1,
+                (-yc, -b / 2.0),
+                (yc, -b / 2.0 + 2.0 * c),
+            )?
+            .fibers(unconfined),
         );
         let steel = self.bar.material()?;
         for &(n, y) in &self.layers {
@@ -105,7 +114,12 @@ impl RcMember {
                     reason: format!("bar layer ({n} bars at {y} in) empty or outside the core"),
                 });
             }
-            fibers.push(Fiber::new(y, 0.0, n as f64 * self.bar.area(), steel.clone())?);
+            fibers.push(Fiber::new(
+                y,
+                0.0,
+                n as f64 * self.bar.area(),
+                steel.clone(),
+            )?);
         }
         Ok(FiberSection2d::new(fibers)?)
     }

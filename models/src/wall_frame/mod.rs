@@ -346,11 +346,11 @@ impl WallFrame {
         let ext = p.exterior_column.section()?;
         let int = p.interior_column.section()?;
         let member = |d: &mut Domain,
-                          tag: EleTag,
-                          a: NodeTag,
-                          b: NodeTag,
-                          sec: &FiberSection2d,
-                          transf: GeomTransf|
+                      tag: EleTag,
+                      a: NodeTag,
+                      b: NodeTag,
+                      sec: &FiberSection2d,
+                      transf: GeomTransf|
          -> Result<(), Error> {
             let secs = vec![Box::new(sec.clone()) as Box<dyn Section>];
             d.add_element_with(tag, &[a, b], |nodes, coords| {
@@ -359,7 +359,11 @@ impl WallFrame {
             Ok(())
         };
         for line in 0..=p.bays {
-            let sec = if line == 0 || line == p.bays { &ext } else { &int };
+            let sec = if line == 0 || line == p.bays {
+                &ext
+            } else {
+                &int
+            };
             for story in 1..=n {
                 member(
                     &mut d,
@@ -431,14 +435,26 @@ impl WallFrame {
     }
 
     /// The spring and the two impact elements between [`GROUND`] and the wall's base.
-    fn rocking_interface(d: &mut Domain, p: &WallFrameParams, rb: &RockingBase) -> Result<(), Error> {
+    fn rocking_interface(
+        d: &mut Domain,
+        p: &WallFrameParams,
+        rb: &RockingBase,
+    ) -> Result<(), Error> {
         let base = Self::wall_node(0);
         let (b, h) = Self::wall_half_sizes(p);
         let weight = (p.wall_dead + p.live_factor * p.wall_live) * p.stories as f64;
         let spring: Box<dyn UniaxialMaterial> =
             Box::new(ElasticBilin::rigid_plastic(weight * b, rb.theta_y)?);
         d.add_element_with(SPRING, &[GROUND, base], |nodes, coords| {
-            ZeroLength::new(nodes, coords, 2, 3, vec![spring], &[3], Orientation::default())
+            ZeroLength::new(
+                nodes,
+                coords,
+                2,
+                3,
+                vec![spring],
+                &[3],
+                Orientation::default(),
+            )
         })?;
         let params = ImpactRockingParams {
             m_b: 0.0,
@@ -494,10 +510,7 @@ impl WallFrame {
 /// Newton with NormDispIncr `tol` (in, 20 iterations), the sparse LDLᵀ solver (every
 /// element's tangent is symmetric) and reverse Cuthill-McKee numbering; on a failed step
 /// KrylovNewton, NewtonLineSearch, then up to 4 halvings.
-pub(crate) fn setup(
-    integrator: Box<dyn Integrator>,
-    tol: f64,
-) -> Result<AnalysisSetup, Error> {
+pub(crate) fn setup(integrator: Box<dyn Integrator>, tol: f64) -> Result<AnalysisSetup, Error> {
     Ok(AnalysisSetup::new(
         integrator,
         Box::new(Newton::default()),
@@ -514,5 +527,3 @@ pub(crate) fn setup(
         max_halvings: 4,
     }))
 }
-
-

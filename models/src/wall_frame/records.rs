@@ -151,7 +151,8 @@ pub fn table_5_5_motion(rec: &Table55Record) -> Result<Option<(GroundMotion, f64
         }
         [a, b] => {
             let pair = HorizontalPair::from_headers(read(a)?, read(b)?)?;
-            let (fault_normal, _) = pair.fault_normal_parallel(strike.ok_or_else(missing_strike)?)?;
+            let (fault_normal, _) =
+                pair.fault_normal_parallel(strike.ok_or_else(missing_strike)?)?;
             Ok(Some((fault_normal, 0.0)))
         }
         _ => Err(Error::Invalid {

@@ -162,7 +162,11 @@ impl WallFrame {
             return Err(invalid("scale", scale));
         }
         let in_per_s2 = motion.units().to_si_factor() / 0.0254 * scale;
-        let accel: Vec<f64> = motion.accelerations().iter().map(|a| a * in_per_s2).collect();
+        let accel: Vec<f64> = motion
+            .accelerations()
+            .iter()
+            .map(|a| a * in_per_s2)
+            .collect();
         self.domain.add_pattern(LoadPattern::UniformExcitation {
             tag: 2,
             dir: 0,
@@ -184,9 +188,15 @@ impl WallFrame {
     }
 
     /// `(κ, M)` of integration point `point` of element `tag`.
-    fn moment_curvature(&self, tag: seisfe_kernel::EleTag, point: usize) -> Result<(f64, f64), Error> {
+    fn moment_curvature(
+        &self,
+        tag: seisfe_kernel::EleTag,
+        point: usize,
+    ) -> Result<(f64, f64), Error> {
         let e = self.domain.element(tag)?;
-        let force = e.response(&Query::SectionForce { point }).unwrap_or_default();
+        let force = e
+            .response(&Query::SectionForce { point })
+            .unwrap_or_default();
         let def = e
             .response(&Query::SectionDeformation { point })
             .unwrap_or_default();
@@ -228,7 +238,8 @@ impl WallFrame {
             below = x;
         }
         r.drift.push(drift);
-        r.wall_base.push(self.moment_curvature(Self::wall_element(1), 0)?);
+        r.wall_base
+            .push(self.moment_curvature(Self::wall_element(1), 0)?);
         r.wall_second
             .push(self.moment_curvature(Self::wall_element(1), 1)?);
         r.column_base.push([

@@ -7,10 +7,10 @@ use crate::report::{Check, Outcome, Plot, Status};
 use faer::Mat;
 use seisfe::kernel::TrigSeries;
 use seisfe::models::rocking_wall::Run;
+use seisfe::models::shear8_control::{peaks, run_fe, History, Stories};
 use seisfe::models::wall_frame::{
     Base, Response as WallFrameResponse, RockingBase, TransientSettings, WallFrame, WallFrameParams,
 };
-use seisfe::models::shear8_control::{peaks, run_fe, History, Stories};
 use seisfe::motions::pulses::TypeA;
 use seisfe::motions::{Excitation, GroundMotion};
 use seisfe::rocking::fe::{FeHistory, SpringModel, TransientOptions};

@@ -111,7 +111,8 @@ fn run20(o: &RunOptions) -> Result<Outcome, ValidationError> {
     // the free-standing flexible wall of Section 5.3 (fig5.15's model) under the same motion
     let gm = newhall_fn()?.to_si().scaled(SCALE)?;
     let t_end = rocking.t.last().copied().unwrap_or(0.0);
-    let free = Run::newmark(Model::Impact(0.9, 850.0, 0.01), Wall::Flexible, 1.0).run(&gm, t_end)?;
+    let free =
+        Run::newmark(Model::Impact(0.9, 850.0, 0.01), Wall::Flexible, 1.0).run(&gm, t_end)?;
     let (b, h) = rocking_wall::half_sizes();
     let alpha_free = (b / h).atan();
     let peak_bldg = rocking.peaks().theta;
@@ -121,7 +122,10 @@ fn run20(o: &RunOptions) -> Result<Outcome, ValidationError> {
         "time (s)",
         "theta / alpha",
     )
-    .line("wall in the building", line(&rocking.t, &rocking.theta, |x| x / a))
+    .line(
+        "wall in the building",
+        line(&rocking.t, &rocking.theta, |x| x / a),
+    )
     .line(
         "free-standing wall (Section 5.3, flexible, impact model)",
         line(&free.t, &free.theta, |x| x / alpha_free),
@@ -157,8 +161,14 @@ fn run21(o: &RunOptions) -> Result<Outcome, ValidationError> {
     );
     for (k, name) in names.iter().enumerate() {
         plot = plot
-            .line(&format!("{name}, fixed base"), line(&pair.fixed.t, &pair.fixed.u_top, |u| u[k]))
-            .line(&format!("{name}, rocking"), line(&pair.rocking.t, &pair.rocking.u_top, |u| u[k]));
+            .line(
+                &format!("{name}, fixed base"),
+                line(&pair.fixed.t, &pair.fixed.u_top, |u| u[k]),
+            )
+            .line(
+                &format!("{name}, rocking"),
+                line(&pair.rocking.t, &pair.rocking.u_top, |u| u[k]),
+            );
     }
     let similar = pair
         .rocking
@@ -216,8 +226,14 @@ fn run24(o: &RunOptions) -> Result<Outcome, ValidationError> {
     );
     for (k, name) in names.iter().enumerate() {
         plot = plot
-            .line(&format!("{name}, fixed base"), line(&pair.fixed.t, &pair.fixed.a_top, |a| a[k] / G_IN))
-            .line(&format!("{name}, rocking"), line(&pair.rocking.t, &pair.rocking.a_top, |a| a[k] / G_IN));
+            .line(
+                &format!("{name}, fixed base"),
+                line(&pair.fixed.t, &pair.fixed.a_top, |a| a[k] / G_IN),
+            )
+            .line(
+                &format!("{name}, rocking"),
+                line(&pair.rocking.t, &pair.rocking.a_top, |a| a[k] / G_IN),
+            );
     }
     let mut checks = Vec::new();
     let mut reductions = Vec::new();
@@ -233,7 +249,9 @@ fn run24(o: &RunOptions) -> Result<Outcome, ValidationError> {
         ));
     }
     let mut inp = inputs(o, pair);
-    inp["rocking_onset"] = json!(format!("first |theta| > {ONSET} alpha: t0 = {t0:.3} s; peaks compared from t0 on"));
+    inp["rocking_onset"] = json!(format!(
+        "first |theta| > {ONSET} alpha: t0 = {t0:.3} s; peaks compared from t0 on"
+    ));
     Ok(Outcome {
         inputs: inp,
         checks,
@@ -322,7 +340,10 @@ fn run27(o: &RunOptions) -> Result<Outcome, ValidationError> {
 /// `(κ, M)` points of a loop, every `k`-th, moment in kip-ft and curvature in 1/in.
 fn loop_points(rows: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let k = (rows.len() / 2000).max(1);
-    rows.iter().step_by(k).map(|&(c, m)| (c, m / 12.0)).collect()
+    rows.iter()
+        .step_by(k)
+        .map(|&(c, m)| (c, m / 12.0))
+        .collect()
 }
 
 fn peak_abs(rows: impl Iterator<Item = f64>) -> f64 {
@@ -345,10 +366,15 @@ fn run28(o: &RunOptions) -> Result<Outcome, ValidationError> {
         plot = plot
             .line(&format!("{name}, fixed base"), loop_points(&f))
             .line(&format!("{name}, rocking"), loop_points(&r));
-        let (kf, kr) = (peak_abs(f.iter().map(|p| p.0)), peak_abs(r.iter().map(|p| p.0)));
-        table.push(json!({"member": name, "peak_curvature_fixed": kf, "peak_curvature_rocking": kr,
+        let (kf, kr) = (
+            peak_abs(f.iter().map(|p| p.0)),
+            peak_abs(r.iter().map(|p| p.0)),
+        );
+        table.push(
+            json!({"member": name, "peak_curvature_fixed": kf, "peak_curvature_rocking": kr,
             "peak_moment_kipft_fixed": peak_abs(f.iter().map(|p| p.1)) / 12.0,
-            "peak_moment_kipft_rocking": peak_abs(r.iter().map(|p| p.1)) / 12.0}));
+            "peak_moment_kipft_rocking": peak_abs(r.iter().map(|p| p.1)) / 12.0}),
+        );
         checks.push(Check::at_most(
             format!("{name} base: peak curvature rocking / fixed base (demand reduced)"),
             kr / kf,

@@ -62,7 +62,12 @@ const NAMES: [&str; 4] = [
 /// `TAIL` s after 95 %, or `QUICK_T` s from 5 % on), as a record starting at 0.
 fn window(gm: &GroundMotion, quick: bool) -> Result<GroundMotion, ValidationError> {
     let husid = gm.husid();
-    let at = |q: f64| husid.iter().position(|&h| h >= q).unwrap_or(husid.len() - 1);
+    let at = |q: f64| {
+        husid
+            .iter()
+            .position(|&h| h >= q)
+            .unwrap_or(husid.len() - 1)
+    };
     let dt = gm.dt();
     let lead = (LEAD / dt).round() as usize;
     let (i0, i1) = if quick {
@@ -161,7 +166,10 @@ fn run(o: &RunOptions) -> Result<Outcome, ValidationError> {
         let ours = row.ratios(alpha);
         let printed = TABLE_5_6[row.rec.no - 1];
         checks.push(Check::at_most(
-            format!("row {} ({}): wall base moment ratio rocking / fixed below 1", row.rec.no, row.rec.station),
+            format!(
+                "row {} ({}): wall base moment ratio rocking / fixed below 1",
+                row.rec.no, row.rec.station
+            ),
             ours[2],
             1.0,
             "-",
@@ -185,7 +193,10 @@ fn run(o: &RunOptions) -> Result<Outcome, ValidationError> {
     // group means of the reductions (%), grouped by the printed theta/alpha as the text
     let mut means = json!({});
     if !o.quick {
-        for (label, large, text) in [("theta/alpha > 5 %", true, LARGE_MEANS), ("theta/alpha <= 5 %", false, SMALL_MEANS)] {
+        for (label, large, text) in [
+            ("theta/alpha > 5 %", true, LARGE_MEANS),
+            ("theta/alpha <= 5 %", false, SMALL_MEANS),
+        ] {
             let group: Vec<&Row> = rows
                 .iter()
                 .filter(|r| (TABLE_5_6[r.rec.no - 1][0] > 5.0) == large)
@@ -203,7 +214,12 @@ fn run(o: &RunOptions) -> Result<Outcome, ValidationError> {
             }
             for k in 0..4 {
                 checks.push(Check::abs(
-                    format!("{label} ({} records): mean reduction of the {} vs the text's {} %", group.len(), NAMES[k], text[k]),
+                    format!(
+                        "{label} ({} records): mean reduction of the {} vs the text's {} %",
+                        group.len(),
+                        NAMES[k],
+                        text[k]
+                    ),
                     ours[k],
                     text[k],
                     MEAN_TOL,
@@ -222,10 +238,18 @@ fn run(o: &RunOptions) -> Result<Outcome, ValidationError> {
     let plot = table_plot(&rows, alpha);
     let mut inputs = wall_frame_inputs();
     inputs["records"] = json!("Table 5.5 rows at hand, fault-normal components (rotation with the strikes of seisfe::motions::rotation::STRIKES and the AT2 headers' azimuths), scale 1");
-    inputs["window"] = json!(if o.quick { format!("quick: rows {QUICK_ROWS:?}, {QUICK_T} s from 5 % Arias intensity") } else { format!("{LEAD} s before 5 % to {TAIL} s after 95 % of the Arias intensity") });
+    inputs["window"] = json!(if o.quick {
+        format!("quick: rows {QUICK_ROWS:?}, {QUICK_T} s from 5 % Arias intensity")
+    } else {
+        format!("{LEAD} s before 5 % to {TAIL} s after 95 % of the Arias intensity")
+    });
     inputs["missing"] = json!(missing);
     inputs["ratios"] = json!("rocking / fixed base of: peak theta / alpha (alpha = atan(120 / 648)); peak exterior-column interstory drift (rocking: minus theta); peak wall base moment; peak sum of the column base shears; peak total roof acceleration of the exterior column");
-    inputs["ensemble"] = json!(format!("{} analyses on {} threads (rayon), {seconds:.1} s", jobs.len(), pool.current_num_threads()));
+    inputs["ensemble"] = json!(format!(
+        "{} analyses on {} threads (rayon), {seconds:.1} s",
+        jobs.len(),
+        pool.current_num_threads()
+    ));
     inputs["quick"] = json!(o.quick);
     Ok(Outcome {
         inputs,
