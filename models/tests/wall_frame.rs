@@ -158,7 +158,7 @@ fn table_5_5_motions_at_hand() {
         if let Some((gm, angle)) = table_5_5_motion(&rec).unwrap() {
             at_hand += 1;
             assert!(gm.npts() > 100);
-            assert!((0.0..=180.0).contains(&angle));
+            assert!((0.0..=90.0).contains(&angle));
             if rec.files.len() == 2 {
                 assert_eq!(angle, 0.0);
             }

@@ -59,7 +59,7 @@ pub fn table_5_5() -> [Table55Record; 14] {
         row(2, "Chi-Chi, Taiwan, 1999", "CHY036", 0.32,
             &["RSN1203_CHICHI_CHY036-N.AT2", "RSN1203_CHICHI_CHY036-E.AT2"], "Chi-Chi Taiwan", ""),
         row(3, "Cape Mendocino, 1992", "Rio Dell Overpass - FF", 0.42, &["RIO270.AT2"], "Cape Mendocino",
-            "one component (270, PEER-2000 processing) only: used as it is, 10 degrees from the fault normal (260)"),
+            "one component (270, PEER-2000 processing) only: used as it is, its axis 10 degrees from the fault normal's (80-260)"),
         row(4, "Imperial Valley-06, 1979", "Delta", 0.24,
             &["RSN169_IMPVALL.H_H-DLT262.AT2", "RSN169_IMPVALL.H_H-DLT352.AT2"], "Imperial Valley-06", ""),
         row(5, "Kocaeli, Turkey, 1999", "Yarimca", 0.28,
@@ -69,7 +69,7 @@ pub fn table_5_5() -> [Table55Record; 14] {
         row(7, "Chi-Chi, Taiwan, 1999", "CHY034", 0.29,
             &["RSN1201_CHICHI_CHY034-N.AT2", "RSN1201_CHICHI_CHY034-W.AT2"], "Chi-Chi Taiwan", ""),
         row(8, "Chi-Chi, Taiwan, 1999", "NST", 0.37, &["NST-N.AT2"], "Chi-Chi Taiwan",
-            "one component (N, PEER-2000 processing) only: used as it is, 95 degrees from the fault normal (nearly the fault-parallel component)"),
+            "one component (N, PEER-2000 processing) only: used as it is, its axis 85 degrees from the fault normal's (nearly the fault-parallel component)"),
         row(9, "Kocaeli, Turkey, 1999", "Duzce", 0.28,
             &["RSN1158_KOCAELI_DZC180.AT2", "RSN1158_KOCAELI_DZC270.AT2"], "Kocaeli Turkey", ""),
         row(10, "Spitak, Armenia, 1988", "Gukasian", 0.22,
@@ -81,7 +81,7 @@ pub fn table_5_5() -> [Table55Record; 14] {
         row(13, "Victoria, Mexico, 1980", "Chihuahua", 0.11, &[], "Victoria Mexico",
             "missing: no component of the record in the data directory (PEER NGA-West2 RSN265)"),
         row(14, "Chi-Chi, Taiwan, 1999", "TCU118", 0.11, &["RSN1543_CHICHI_TCU118-E.AT2.g3"], "Chi-Chi Taiwan",
-            "one component (E, an OpenSees .g3 conversion, dt 0.005 s from MANIFEST.csv) only: used as it is, 5 degrees from the fault normal (95)"),
+            "one component (E, an OpenSees .g3 conversion, dt 0.005 s from MANIFEST.csv) only: used as it is, its axis 5 degrees from the fault normal's (95)"),
     ]
 }
 
@@ -122,8 +122,8 @@ fn read(file: &str) -> Result<GroundMotion, Error> {
 }
 
 /// The input motion of a row: the fault-normal component rotated from two components, or
-/// the one component there is; with the angle (degrees) between the motion's azimuth and
-/// the fault normal. `None` for a missing record.
+/// the one component there is; with the angle (degrees, 0-90) between the motion's axis and
+/// the fault-normal axis. `None` for a missing record.
 pub fn table_5_5_motion(rec: &Table55Record) -> Result<Option<(GroundMotion, f64)>, Error> {
     let strike = strike_of(rec.event).map(|s| s.strike);
     let missing_strike = || Error::Invalid {
@@ -146,8 +146,9 @@ pub fn table_5_5_motion(rec: &Table55Record) -> Result<Option<(GroundMotion, f64
                     reason: format!("no azimuth for {one}"),
                 })?;
             let fn_az = strike.ok_or_else(missing_strike)? + 90.0;
-            let diff = (az - fn_az).rem_euclid(360.0);
-            Ok(Some((gm, diff.min(360.0 - diff))))
+            // the angle between the component's axis and the fault-normal axis
+            let diff = (az - fn_az).rem_euclid(180.0);
+            Ok(Some((gm, diff.min(180.0 - diff))))
         }
         [a, b] => {
             let pair = HorizontalPair::from_headers(read(a)?, read(b)?)?;

@@ -6,8 +6,8 @@
 //! Of the 14 records, 11 are in the data directory: row 1 is missing (the file at hand,
 //! RSN250, is Long Valley Dam under Mammoth Lakes-06, M 5.94, not the M 6.06 Mammoth
 //! Lakes-01 record of the table), rows 11 (Gilroy Array #4) and 13 (Chihuahua) have no file;
-//! rows 3, 8 and 14 have one component only, used as it is (at 10, 95 and 5 degrees from the
-//! fault normal). The others are rotated to the fault normal with the strikes of
+//! rows 3, 8 and 14 have one component only, used as it is (its axis 10, 85 and 5 degrees from
+//! the fault normal's). The others are rotated to the fault normal with the strikes of
 //! `seisfe::motions::rotation::STRIKES`. Each record is run over its strong-motion window:
 //! from 2 s before 5 % of its Arias intensity to 2 s after 95 % (clipped to the record), at
 //! dt = 0.02 s (the ground acceleration interpolated at the steps), both bases of every
