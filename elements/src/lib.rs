@@ -14,6 +14,30 @@
 //! Parameter names and conventions follow OpenSees (`elasticBeamColumn`, `geomTransf` with
 //! `vecxz`, `truss`/`corotTruss` with mass per length `rho`, `zeroLength -dir -orient`,
 //! `twoNodeLink`), so a model moves across without re-deriving numbers.
+//!
+//! ```
+//! use seisfe_elements::{LineMass, Truss, TrussGeometry};
+//! use seisfe_kernel::{faer::Mat, Element, ElementTrial, NodeIdx};
+//! use seisfe_materials::Elastic;
+//! // element truss 1 1 2 0.01 1, from (0, 0) to (3, 4): L = 5, direction (0.6, 0.8)
+//! let (e, area) = (200e3, 0.01);
+//! let coords: [&[f64]; 2] = [&[0.0, 0.0], &[3.0, 4.0]];
+//! let material = Box::new(Elastic::new(e)?);
+//! let geometry = TrussGeometry::Linear;
+//! let mut truss = Truss::new(&[NodeIdx(0), NodeIdx(1)], &coords, 2, area, material, geometry, LineMass::None)?;
+//! // node 2 moves 1e-3 along the axis: axial force EA/L 1e-3, along the axis
+//! let u = [0.0, 0.0, 0.6e-3, 0.8e-3];
+//! let zero = [0.0; 4];
+//! truss.update(&ElementTrial { u: &u, v: &zero, a: &zero, u_committed: &zero, dt: 0.0, time: 0.0 })?;
+//! let ea_l = e * area / 5.0;
+//! let f = truss.resisting_force();
+//! assert!((f[2] - 0.6 * ea_l * 1e-3).abs() < 1e-9 && (f[3] - 0.8 * ea_l * 1e-3).abs() < 1e-9);
+//! // stiffness EA/L [c^2 cs; cs s^2] per node pair
+//! let mut k = Mat::zeros(4, 4);
+//! truss.tangent(k.as_mut());
+//! assert!((k[(0, 0)] - 0.36 * ea_l).abs() < 1e-9 && (k[(0, 3)] + 0.48 * ea_l).abs() < 1e-9);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![warn(missing_docs)]
 
 pub mod beam_column;

@@ -20,6 +20,14 @@
 //! missing or wrong on some drivers (llvmpipe); every device is self-tested against the
 //! CPU when it is opened.
 //!
+//! ## Features
+//!
+//! `wgpu` (on by default) builds the GPU backend ([`Wgpu`], the module [`wgpu`] and the GPU
+//! adapters [`Backend::auto`] tries). For the CPU ensembles alone, without wgpu and its
+//! dependencies, depend on `seisfe-gpu = { ..., default-features = false }` (or build with
+//! `cargo build -p seisfe-gpu --no-default-features`): the same ensembles, results and
+//! [`Backend::auto`], which then always chooses [`Cpu`].
+//!
 //! ```
 //! use seisfe_gpu::{BlockSpec, Cpu, Ensemble, EnsembleBackend, EnsembleOptions, MotionSet};
 //! use seisfe_motions::{pulses::TypeA, G};
@@ -49,6 +57,7 @@ mod result;
 mod root;
 mod scheme;
 mod trig;
+#[cfg(feature = "wgpu")]
 pub mod wgpu;
 
 pub use backend::{Backend, Cpu, EnsembleBackend, Precision, Selection};
@@ -62,4 +71,5 @@ pub use options::{EnsembleOptions, HistorySpec, Overturn};
 pub use podium::{PodiumBackend, PodiumEnsemble, PodiumResult, PodiumSpec};
 pub use progress::ProgressBar;
 pub use result::{EnsembleResult, History};
+#[cfg(feature = "wgpu")]
 pub use wgpu::Wgpu;

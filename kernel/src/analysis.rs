@@ -84,6 +84,57 @@ pub struct AnalysisSetup {
 /// A static or transient analysis of a [`Domain`]. It holds the solution strategy and its
 /// work space, never the domain: every call receives the domain it advances, so many models
 /// run side by side.
+///
+/// A spring of stiffness `k` under a load `P` applied in ten load steps ends at `P / k`:
+///
+/// ```
+/// use seisfe_kernel::faer::MatMut;
+/// use seisfe_kernel::{Analysis, AnalysisSetup, Domain, EleTag, Element, ElementError};
+/// use seisfe_kernel::{ElementTrial, LinearSeries, LoadPattern, NodeIdx, NodeTag};
+/// use seisfe_solvers::setup::OpenSeesDefaults;
+///
+/// /// A linear 1-DOF spring between two nodes.
+/// #[derive(Clone, Debug)]
+/// struct Spring { nodes: [NodeIdx; 2], k: f64, force: [f64; 2] }
+///
+/// impl Element for Spring {
+///     fn type_name(&self) -> &'static str { "spring" }
+///     fn nodes(&self) -> &[NodeIdx] { &self.nodes }
+///     fn ndf(&self) -> usize { 1 }
+///     fn update(&mut self, trial: &ElementTrial<'_>) -> Result<(), ElementError> {
+///         let f = self.k * (trial.u[1] - trial.u[0]);
+///         self.force = [-f, f];
+///         Ok(())
+///     }
+///     fn resisting_force(&self) -> &[f64] { &self.force }
+///     fn tangent(&self, mut m: MatMut<'_, f64>) {
+///         let k = self.k;
+///         m[(0, 0)] = k; m[(0, 1)] = -k; m[(1, 0)] = -k; m[(1, 1)] = k;
+///     }
+///     fn initial_stiffness(&self, m: MatMut<'_, f64>) { self.tangent(m) }
+///     fn commit(&mut self) -> Result<(), ElementError> { Ok(()) }
+///     fn revert(&mut self) {}
+///     fn revert_to_start(&mut self) {}
+/// }
+///
+/// let mut d = Domain::new(1, 1)?;
+/// let a = d.add_node(NodeTag(1), &[0.0])?;
+/// let b = d.add_node(NodeTag(2), &[1.0])?;
+/// d.fix(NodeTag(1), &[true])?;
+/// let spring = Spring { nodes: [a, b], k: 200.0, force: [0.0; 2] };
+/// d.add_element(EleTag(1), Box::new(spring))?;
+/// let load = d.nodal_load(NodeTag(2), &[10.0])?;
+/// let series = Box::new(LinearSeries(1.0));
+/// d.add_pattern(LoadPattern::Plain { tag: 1, series, loads: vec![load], constant: None })?;
+/// // integrator LoadControl 0.1; analyze 10
+/// let mut analysis = Analysis::new(AnalysisSetup::load_control(1, 0.1)?);
+/// let report = analysis.analyze(&mut d, 10, 0.0, &mut [])?;
+/// assert_eq!(report.steps, 10);
+/// assert!((d.time() - 1.0).abs() < 1e-12);
+/// assert!((d.node_disp(NodeTag(2), 0)? - 10.0 / 200.0).abs() < 1e-12);
+/// assert!((d.node_reaction(NodeTag(1), 0)? + 10.0).abs() < 1e-9);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub struct Analysis {
     setup: AnalysisSetup,
     asm: Option<Assembler>,

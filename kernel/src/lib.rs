@@ -4,7 +4,33 @@
 //! material, section, integrator, algorithm, convergence test and linear solver implements,
 //! DOF numbering, sparse assembly through a precomputed scatter map, the analysis drivers
 //! and the recorders. The kernel knows only traits, never a concrete element or solver.
+//!
+//! The traits take [`faer`] matrix views (`Element::tangent(&self, k: faer::MatMut<f64>)`);
+//! the kernel re-exports the `faer` it is built with, so an implementation outside the
+//! workspace names `seisfe_kernel::faer::MatMut` and never has to match faer's version.
+//!
+//! A model is numbered into equations by its constraints:
+//!
+//! ```
+//! use seisfe_kernel::{Assembler, Domain, NodeTag, Numberer};
+//! // model basic -ndm 2 -ndf 2: node 1 fixed, node 3's x tied to node 2's (equalDOF 2 3 1)
+//! let mut d = Domain::new(2, 2)?;
+//! for (tag, x) in [(1, 0.0), (2, 1.0), (3, 2.0)] {
+//!     d.add_node(NodeTag(tag), &[x, 0.0])?;
+//! }
+//! d.fix(NodeTag(1), &[true, true])?;
+//! d.equal_dof(NodeTag(2), NodeTag(3), &[1])?;
+//! // 6 DOFs - 2 fixed - 1 constrained = 3 equations
+//! let asm = Assembler::new(&d, Numberer::Rcm)?;
+//! assert_eq!(asm.dofs.neq, 3);
+//! # Ok::<(), seisfe_kernel::ModelError>(())
+//! ```
+//!
+//! and analysed by an [`Analysis`] (see its example) with integrators, algorithms, tests and
+//! solvers from `seisfe-solvers`.
 #![warn(missing_docs)]
+
+pub use faer;
 
 pub mod algorithm;
 pub mod analysis;

@@ -14,6 +14,24 @@
 //!
 //! The trial / commit / revert protocol is OpenSees's: `set_trial` always starts from the last
 //! committed state, so it may be called any number of times per step.
+//!
+//! ```
+//! use seisfe_kernel::UniaxialMaterial;
+//! use seisfe_materials::Steel01;
+//! // uniaxialMaterial Steel01 1 400.0 200000.0 0.01: yield strain 0.002
+//! let (fy, e0, b) = (400.0, 200e3, 0.01);
+//! let mut steel = Steel01::new(fy, e0, b)?;
+//! steel.set_trial(0.001, 0.0)?;
+//! assert!((steel.stress() - e0 * 0.001).abs() < 1e-9); // elastic
+//! steel.set_trial(0.004, 0.0)?;
+//! // on the hardening branch: Fy + b E0 (eps - Fy / E0)
+//! assert!((steel.stress() - (fy + b * e0 * (0.004 - fy / e0))).abs() < 1e-9);
+//! assert!((steel.tangent() - b * e0).abs() < 1e-9);
+//! // nothing was committed: back to the virgin state
+//! steel.revert();
+//! assert_eq!(steel.stress(), 0.0);
+//! # Ok::<(), seisfe_kernel::MaterialError>(())
+//! ```
 #![warn(missing_docs)]
 
 pub mod section;

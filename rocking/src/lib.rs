@@ -12,6 +12,33 @@
 //!   element; Section 4.3).
 //!
 //! Ground motions are [`seisfe_motions::Excitation`]s (m/s²).
+//!
+//! A block released from a tilt rocks freely; each impact multiplies its angular velocity
+//! by Housner's `1 - 1.5 sin² α` (Eq. 4.10), and the first impact comes after a quarter of
+//! the free-rocking period, close to Housner's `T = 4/p arccosh(1 / (1 - θ0/α))` for a
+//! slender block:
+//!
+//! ```
+//! use seisfe_motions::Excitation;
+//! use seisfe_rocking::rigid::{rock, BlockState, RigidBlock};
+//! use seisfe_rocking::RockingOptions;
+//!
+//! struct AtRest;
+//! impl Excitation for AtRest {
+//!     fn accel(&self, _t: f64) -> f64 { 0.0 }
+//! }
+//! // half-width 0.25 m, half-height 1.5 m: alpha = atan(1/6)
+//! let block = RigidBlock::new(0.25, 1.5)?;
+//! let alpha = block.slenderness();
+//! let start = BlockState::tilted(0.5 * alpha, 0.0);
+//! let r = rock(&block, &AtRest, &start, &RockingOptions::new(3.0))?;
+//! let first = r.impacts[0];
+//! let ratio = first.omega_after / first.omega_before;
+//! assert!((ratio - (1.0 - 1.5 * alpha.sin().powi(2))).abs() < 1e-9);
+//! let housner = 4.0 / block.p() * 2f64.acosh(); // 1 / (1 - 1/2) = 2
+//! assert!((first.t - housner / 4.0).abs() < alpha * alpha * housner / 4.0);
+//! # Ok::<(), seisfe_rocking::RockingError>(())
+//! ```
 #![warn(missing_docs)]
 
 pub mod error;

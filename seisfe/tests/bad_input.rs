@@ -1,6 +1,6 @@
 //! Bad input gives a typed error naming the object, never a panic.
 
-use faer::MatMut;
+use seisfe::kernel::faer::MatMut;
 use seisfe::kernel::{ElementError, ElementTrial, NodeIdx};
 use seisfe::models::shear_building;
 use seisfe::prelude::*;

@@ -7,7 +7,7 @@
 mod registry;
 pub use registry::registry;
 
-use faer::MatMut;
+use seisfe::kernel::faer::MatMut;
 use seisfe::kernel::{
     check_finite, Element, ElementError, ElementTrial, MaterialError, NodeIdx, UniaxialMaterial,
 };

@@ -6,6 +6,7 @@ use crate::ensemble::Ensemble;
 use crate::error::EnsembleError;
 use crate::podium::{PodiumBackend, PodiumEnsemble, PodiumResult};
 use crate::result::EnsembleResult;
+#[cfg(feature = "wgpu")]
 use crate::wgpu::Wgpu;
 
 /// One of the backends, chosen by hand or by [`Backend::auto`].
@@ -13,7 +14,8 @@ use crate::wgpu::Wgpu;
 pub enum Backend {
     /// The rayon backend.
     Cpu(Cpu),
-    /// The wgpu backend.
+    /// The wgpu backend (feature `wgpu`).
+    #[cfg(feature = "wgpu")]
     Wgpu(Box<Wgpu>),
 }
 
@@ -28,9 +30,12 @@ pub struct Selection {
 
 impl Backend {
     /// Picks a hardware adapter that passes the self-test, else a software one (llvmpipe),
-    /// else the CPU backend, and says which in [`Selection::log`].
+    /// else the CPU backend, and says which in [`Selection::log`]. Without the `wgpu`
+    /// feature: the CPU backend.
     pub fn auto() -> Selection {
+        #[allow(unused_mut)]
         let mut log = Vec::new();
+        #[cfg(feature = "wgpu")]
         for adapter in Wgpu::adapters() {
             let info = adapter.get_info();
             match Wgpu::from_adapter(&adapter, Default::default()) {
@@ -45,7 +50,12 @@ impl Backend {
             }
         }
         let cpu = Cpu::new();
-        log.push(format!("no usable GPU adapter; chose {}", cpu.describe()));
+        let reason = if cfg!(feature = "wgpu") {
+            "no usable GPU adapter"
+        } else {
+            "built without the wgpu feature"
+        };
+        log.push(format!("{reason}; chose {}", cpu.describe()));
         Selection {
             backend: Backend::Cpu(cpu),
             log,
@@ -55,6 +65,7 @@ impl Backend {
     fn inner(&self) -> &dyn EnsembleBackend {
         match self {
             Backend::Cpu(c) => c,
+            #[cfg(feature = "wgpu")]
             Backend::Wgpu(w) => w.as_ref(),
         }
     }
@@ -76,6 +87,7 @@ impl ColumnBackend for Backend {
     fn run_columns(&self, ensemble: &ColumnEnsemble) -> Result<ColumnResult, EnsembleError> {
         match self {
             Backend::Cpu(c) => c.run_columns(ensemble),
+            #[cfg(feature = "wgpu")]
             Backend::Wgpu(w) => w.run_columns(ensemble),
         }
     }
@@ -85,6 +97,7 @@ impl PodiumBackend for Backend {
     fn run_podiums(&self, ensemble: &PodiumEnsemble) -> Result<Vec<PodiumResult>, EnsembleError> {
         match self {
             Backend::Cpu(c) => c.run_podiums(ensemble),
+            #[cfg(feature = "wgpu")]
             Backend::Wgpu(w) => w.run_podiums(ensemble),
         }
     }

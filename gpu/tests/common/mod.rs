@@ -4,11 +4,14 @@
 pub mod cases;
 pub mod columns;
 
+#[cfg(feature = "wgpu")]
 use seisfe_gpu::{EnsembleBackend, Precision, Wgpu};
+#[cfg(feature = "wgpu")]
 use std::sync::OnceLock;
 
 /// The software-or-hardware f64 device, opened once per test binary; `None` (with a note
 /// printed) when the machine has no adapter at all.
+#[cfg(feature = "wgpu")]
 pub fn device() -> Option<&'static Wgpu> {
     static DEVICE: OnceLock<Option<Wgpu>> = OnceLock::new();
     DEVICE
@@ -26,6 +29,7 @@ pub fn device() -> Option<&'static Wgpu> {
 
 /// The first adapter opened in f32 (checked to be f32); `None` (with a note printed) when
 /// the machine has no adapter.
+#[cfg(feature = "wgpu")]
 pub fn f32_device() -> Option<Wgpu> {
     let Some(adapter) = Wgpu::adapters().into_iter().next() else {
         eprintln!("SKIPPED: no GPU adapter");
