@@ -23,12 +23,14 @@
 //! let (e, area) = (200e3, 0.01);
 //! let coords: [&[f64]; 2] = [&[0.0, 0.0], &[3.0, 4.0]];
 //! let material = Box::new(Elastic::new(e)?);
-//! let geometry = TrussGeometry::Linear;
-//! let mut truss = Truss::new(&[NodeIdx(0), NodeIdx(1)], &coords, 2, area, material, geometry, LineMass::None)?;
+//! let nodes = [NodeIdx(0), NodeIdx(1)];
+//! let (geometry, mass) = (TrussGeometry::Linear, LineMass::None);
+//! let mut truss = Truss::new(&nodes, &coords, 2, area, material, geometry, mass)?;
 //! // node 2 moves 1e-3 along the axis: axial force EA/L 1e-3, along the axis
 //! let u = [0.0, 0.0, 0.6e-3, 0.8e-3];
 //! let zero = [0.0; 4];
-//! truss.update(&ElementTrial { u: &u, v: &zero, a: &zero, u_committed: &zero, dt: 0.0, time: 0.0 })?;
+//! let trial = ElementTrial { u: &u, v: &zero, a: &zero, u_committed: &zero, dt: 0.0, time: 0.0 };
+//! truss.update(&trial)?;
 //! let ea_l = e * area / 5.0;
 //! let f = truss.resisting_force();
 //! assert!((f[2] - 0.6 * ea_l * 1e-3).abs() < 1e-9 && (f[3] - 0.8 * ea_l * 1e-3).abs() < 1e-9);

@@ -192,7 +192,7 @@ impl SysState {
 
     /// Peak over a piece from `(tau_a, ya)` to `(tau_b, yb)`; `t0` is the step's start time.
     #[inline(always)]
-    fn extremum(&mut self, pc: &Piece, t0: f64, tau_a: f64, ya: Y, tau_b: f64, yb: Y) {
+    fn extremum(&mut self, pc: &Piece<'_>, t0: f64, tau_a: f64, ya: Y, tau_b: f64, yb: Y) {
         if ya.om * yb.om < 0.0 {
             let s = (tau_b - tau_a) * (ya.om / (ya.om - yb.om));
             let y = pc.rk4(ya, tau_a, s);

@@ -134,7 +134,7 @@ impl ColumnState {
     /// Peaks of |θ| and |u| over the piece from `(tau_a, ya)` to `(tau_b, yb)`: at its end,
     /// and where θ' (u') changes sign inside, re-integrated to the linear estimate of that
     /// instant; `t0` is the step's start time.
-    fn extrema(&mut self, pc: &Piece, t0: f64, tau_a: f64, ya: &S, tau_b: f64, yb: &S) {
+    fn extrema(&mut self, pc: &Piece<'_>, t0: f64, tau_a: f64, ya: &S, tau_b: f64, yb: &S) {
         if ya[1] * yb[1] < 0.0 {
             let s = (tau_b - tau_a) * (ya[1] / (ya[1] - yb[1]));
             let ym = pc.rk4(ya, tau_a, s);

@@ -27,7 +27,7 @@ impl Wgpu {
     /// each to finish to report progress.
     pub(super) fn dispatch_steps(
         &self,
-        d: &Steps,
+        d: &Steps<'_>,
         params: impl Fn(u32, u32, u32) -> Vec<u8>,
     ) -> Result<(), EnsembleError> {
         let (x, y, row) = workgroups(d.n);

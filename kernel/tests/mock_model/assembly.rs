@@ -168,12 +168,13 @@ fn assemble(numberer: Numberer, parallel_threshold: usize) -> (Dense, Model) {
 }
 
 fn expected(model: &Model) -> Dense {
-    let mut a = vec![vec![0.0; 8]; 8];
-    for i in 0..8 {
-        for j in 0..8 {
-            a[i][j] = 1.3 * model.k[i][j] + 0.7 * model.c[i][j] + 2.1 * model.m[i][j];
-        }
-    }
+    let a: Dense = (0..8)
+        .map(|i| {
+            (0..8)
+                .map(|j| 1.3 * model.k[i][j] + 0.7 * model.c[i][j] + 2.1 * model.m[i][j])
+                .collect()
+        })
+        .collect();
     reduce(&a, &transformation())
 }
 
@@ -226,8 +227,8 @@ fn residual_and_mass_product_are_projected_node_forces() {
     let mut f = [0.0; 8];
     f[4] = 2.0 * 1.5;
     f[7] = 2.0 * -2.5;
-    for i in 0..8 {
-        f[i] -= (0..8).map(|j| model.k[i][j] * u_full[j]).sum::<f64>();
+    for (fi, ki) in f.iter_mut().zip(&model.k) {
+        *fi -= ki.iter().zip(&u_full).map(|(k, u)| k * u).sum::<f64>();
     }
     for q in 0..4 {
         let expected: f64 = (0..8).map(|i| t[i][q] * f[i]).sum();

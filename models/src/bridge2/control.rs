@@ -107,14 +107,14 @@ pub fn state_space(case: &Case) -> Result<(StateSpace, StateSpace, Mat<f64>), Er
     let a1 = 2.0 * DESIGN_DAMPING / (2.0 * std::f64::consts::PI * DESIGN_DAMPING_FREQ);
     let c = Mat::from_fn(n, n, |i, j| {
         let ssi = if i == j && (i == 4 || i == 9) {
-            SSI.1
+            case.geometry.ssi.1
         } else {
             0.0
         };
         a1 * k_ss[(i, j)] + ssi
     });
     // the hysteretic damping of the linearised bearings, location totals
-    let cb = equivalent_bearing_damping(&case.bearings);
+    let cb = equivalent_bearing_damping(&case.geometry, &case.bearings);
     let tb = bearing_map();
     let c = Mat::from_fn(n, n, |i, j| {
         c[(i, j)]
@@ -140,16 +140,17 @@ pub fn state_space(case: &Case) -> Result<(StateSpace, StateSpace, Mat<f64>), Er
 /// Eq. 3.11 at the secant isolation frequency `Omega = sqrt(10 k_sec / m_deck)` gives
 /// `c = 4 W_D / (pi Omega (2 d)^2) = 4 k_sec (d - d_y) / (pi Omega d)` per bearing. Without it the design
 /// model sees an isolation mode with 0.2 % damping and the LQR adds damping force that the
-/// yielding bearings already provide. Zero for linear bearings.
-pub fn equivalent_bearing_damping(bearings: &Bearings) -> [f64; 3] {
+/// yielding bearings already provide. Zero for linear bearings. (10 bearings and the deck
+/// mass `m_deck` are those of `geometry`.)
+pub fn equivalent_bearing_damping(geometry: &Geometry, bearings: &Bearings) -> [f64; 3] {
     let Bearings::Epp(k_sec, dy) = *bearings else {
         return [0.0; 3];
     };
     let d = DESIGN_BEARING_DISPLACEMENT.max(dy);
-    let n: usize = COUNT.iter().sum();
-    let omega = (n as f64 * k_sec / (DECK.3 * 2.0 * SPAN)).sqrt();
+    let n = geometry.bearings();
+    let omega = (n as f64 * k_sec / geometry.deck_mass()).sqrt();
     let per = 4.0 * k_sec * (d - dy) / (std::f64::consts::PI * omega * d);
-    [0, 1, 2].map(|l| per * COUNT[l] as f64)
+    [0, 1, 2].map(|l| per * geometry.count[l] as f64)
 }
 
 /// Bearing deformations of the dynamic state: rows `[dir][loc]` (6 x 13).
@@ -170,8 +171,9 @@ pub(super) fn controller(
     ss: &StateSpace,
     design: &StateSpace,
     active: Active,
+    geometry: &Geometry,
 ) -> Result<Box<dyn Controller>, Error> {
-    let count = |c: usize| COUNT[c % 3] as f64;
+    let count = |c: usize| geometry.count[c % 3] as f64;
     Ok(match active {
         Active::Lqr { q_d, r: r_w } => {
             let ta = Mat::from_fn(2, N_EFF, |row, i| f64::from(u8::from(i == 5 * row + 1)));
@@ -195,7 +197,7 @@ pub(super) fn controller(
             alpha,
             u_max,
         } => {
-            let surface = smc_surface(design, scale)?;
+            let surface = smc_surface(design, scale, geometry)?;
             let u_max: Vec<f64> = (0..6).map(|c| u_max * count(c)).collect();
             let params = SmcParameters {
                 alpha: vec![alpha; 6],
@@ -210,8 +212,13 @@ pub(super) fn controller(
 /// The SMC sliding surface (Appendix A.1) on the design model: Section 3.3.1's weights on
 /// the bearing displacements (rows of the deformation map on the absolute state: deck minus
 /// pier cap at the pier, the deck at the abutments, whose ground is not a state), the deck
-/// displacements and velocities, times `scale`, plus 1 on every state.
-pub fn smc_surface(design: &StateSpace, scale: f64) -> Result<SlidingSurface, Error> {
+/// displacements and velocities, times `scale`, plus 1 on every state; a location's bearing
+/// weight is per bearing (times the `geometry`'s count).
+pub fn smc_surface(
+    design: &StateSpace,
+    scale: f64,
+    geometry: &Geometry,
+) -> Result<SlidingSurface, Error> {
     let tb = bearing_map();
     let ns = 2 * N_EFF;
     let mut q = Mat::<f64>::identity(ns, ns);
@@ -234,7 +241,7 @@ pub fn smc_surface(design: &StateSpace, scale: f64) -> Result<SlidingSurface, Er
             (0..ns)
                 .map(|i| if i < N_EFF { tb[(b, i)] } else { 0.0 })
                 .collect(),
-            w * COUNT[l] as f64,
+            w * geometry.count[l] as f64,
         );
     }
     let unit = |i: usize| (0..ns).map(|j| f64::from(u8::from(j == i))).collect();

@@ -71,6 +71,70 @@ pub(super) const DECK_NODES: [u32; 3] = [11, 12, 13];
 /// Support-side node of each bearing: west ground, pier cap, east ground.
 pub(super) const BELOW: [u32; 3] = [1, 5, 2];
 
+/// The bridge's dimensions, masses, supports, devices and embankment, with the defaults of
+/// the constants above (Section 3.3.2 and the substitute's choices). The bearing stiffness
+/// is each [`Case`]'s. Units kN, m, s, t.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Geometry {
+    /// Span length (m), two equal spans.
+    pub span: f64,
+    /// Deck: Young's modulus (kPa), area (m^2), in-plan second moment (m^4), mass (t/m).
+    pub deck: (f64, f64, f64, f64),
+    /// Deck width (m): the in-plan rotational inertia of a lumped deck mass `m` is
+    /// `m b^2 / 12`.
+    pub deck_width: f64,
+    /// Pier-cap and pile-cap masses (t).
+    pub pier_mass: (f64, f64),
+    /// Column pair per direction: lateral stiffness (kN/m), yield drift (m), hardening ratio.
+    pub column: (f64, f64, f64),
+    /// Pile-group SSI per direction: stiffness (kN/m), dashpot (kN s/m).
+    pub ssi: (f64, f64),
+    /// Yield displacement of the elastic-perfectly-plastic bearings (m).
+    pub bearing_dy: f64,
+    /// Bearings (and dampers, actuators per direction) at west end, pier top, east end.
+    pub count: [usize; 3],
+    /// Fluid damper `C_d` (kN (s/m)^alpha) and exponent `alpha`, one per bearing and
+    /// direction.
+    pub damper: (f64, f64),
+    /// Embankment first-mode frequency (Hz) and damping ratio.
+    pub embankment: (f64, f64),
+}
+
+impl Default for Geometry {
+    fn default() -> Self {
+        Self {
+            span: SPAN,
+            deck: DECK,
+            deck_width: DECK_WIDTH,
+            pier_mass: PIER_MASS,
+            column: COLUMN,
+            ssi: SSI,
+            bearing_dy: BEARING.1,
+            count: COUNT,
+            damper: DAMPER,
+            embankment: (EMBANKMENT_FREQ, EMBANKMENT_DAMPING),
+        }
+    }
+}
+
+impl Geometry {
+    /// Total number of bearings.
+    pub fn bearings(&self) -> usize {
+        self.count.iter().sum()
+    }
+
+    /// Deck mass (t).
+    pub fn deck_mass(&self) -> f64 {
+        self.deck.3 * 2.0 * self.span
+    }
+
+    /// Reads record `index` of [`RECORDS`], truncated to `duration` s when given, with the
+    /// abutments' motion amplified by this embankment.
+    pub fn input(&self, index: usize, duration: Option<f64>) -> Result<Input, Error> {
+        read_input(index, duration, self.embankment)
+    }
+}
+
 /// Baseline-corrected kinematics at the pier (free field) and at the abutments.
 #[derive(Clone, Debug)]
 pub struct Input {
@@ -86,14 +150,26 @@ pub struct Input {
     pub dt: f64,
 }
 
-pub(super) fn kinematics(acc: &[f64], dt: f64) -> Result<(Kinematics, Kinematics), Error> {
+/// Free-field and embankment-crest kinematics of a record, the embankment a damped
+/// oscillator of `(frequency Hz, damping ratio)`.
+fn kinematics(
+    acc: &[f64],
+    dt: f64,
+    embankment: (f64, f64),
+) -> Result<(Kinematics, Kinematics), Error> {
     let free = baseline_correct(acc, dt, 4)?;
-    let crest = sdof_response(&free.acc, dt, 1.0 / EMBANKMENT_FREQ, EMBANKMENT_DAMPING)?;
+    let (freq, zeta) = embankment;
+    let crest = sdof_response(&free.acc, dt, 1.0 / freq, zeta)?;
     Ok((free, baseline_correct(&crest.total_acc, dt, 4)?))
 }
 
-/// Reads record `index` of [`RECORDS`], truncated to `duration` s when given.
+/// Reads record `index` of [`RECORDS`], truncated to `duration` s when given
+/// ([`Geometry::input`] of the default embankment).
 pub fn input(index: usize, duration: Option<f64>) -> Result<Input, Error> {
+    Geometry::default().input(index, duration)
+}
+
+fn read_input(index: usize, duration: Option<f64>, embankment: (f64, f64)) -> Result<Input, Error> {
     let (_, trans, long) = RECORDS[index];
     let read = |f: &str| -> Result<GroundMotion, Error> {
         Ok(read_record(data_path(&format!("ground_motions/{f}"))?)?)
@@ -119,7 +195,7 @@ pub fn input(index: usize, duration: Option<f64>) -> Result<Input, Error> {
     for (dir, m) in [(0, l.as_ref()), (1, Some(&t))] {
         if let Some(m) = m {
             let acc = &m.accelerations_si()[..n];
-            let (f, a) = kinematics(acc, dt)?;
+            let (f, a) = kinematics(acc, dt, embankment)?;
             omega[dir] = Some(dominant_frequency(&f.acc, dt, (0.1, 0.5 / dt))?);
             free[dir] = Some(f);
             abutment[dir] = Some(a);

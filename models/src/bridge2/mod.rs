@@ -27,9 +27,11 @@
 //!
 //! Units kN, m, s, t.
 //!
-//! By concern: [`geometry`] (dimensions, devices, records and their kinematics), [`model`]
-//! (the FE model, its supports and a run), [`control`] (design model, LQR and SMC) and
-//! [`tuning`] (optimal passive designs, the six-case study, the controller tuning).
+//! The bridge's parameters are a [`Geometry`] (its defaults are the constants of
+//! [`geometry`]), carried by each [`Case`]. By concern: [`geometry`] (dimensions, devices,
+//! records and their kinematics), [`model`] (the FE model, its supports and a run),
+//! [`control`] (design model, LQR and SMC) and [`tuning`] (optimal passive designs, the
+//! six-case study, the controller tuning).
 
 use crate::Error;
 use faer::Mat;
@@ -84,7 +86,7 @@ pub fn model_json() -> serde_json::Value {
         "smc": {"weights": "Section 3.3.1 (1e8 longitudinal bearing displacements, 1e7 transverse abutment bearings, 750 transverse pier bearings, 100 deck center transverse displacement, 1e4 deck longitudinal displacements, 100 deck longitudinal velocities) times SMC_WEIGHT_SCALE, plus 1 on every state", "weight_scale": SMC_WEIGHT_SCALE, "delta": SMC_DELTA, "alpha_star": SMC_ALPHA, "u_max_per_actuator_kN": U_MAX, "integration": "alpha-OS, predictor form, device form Eq. 2.40 on the absolute state (the measured restoring force holds K_sg X_g, so no separate E F_e)"},
         "controller_weights": "chosen by bridge2::tune on Newhall with k = 5000 kN/m (grid in table3.1); the other stiffnesses (fig3.10) and records (fig3.11) run the same controllers out of sample",
         "design_bearing_secant_at_m": DESIGN_BEARING_DISPLACEMENT,
-        "design_bearing_hysteretic_damping_kNs_m_per_location": equivalent_bearing_damping(&design_case(&Case::uncontrolled(BEARING.0)).bearings),
+        "design_bearing_hysteretic_damping_kNs_m_per_location": equivalent_bearing_damping(&Geometry::default(), &design_case(&Case::uncontrolled(BEARING.0)).bearings),
         "controllers_measure": {"lqr": "the dynamic state x - R X_g (R = -K_ss^-1 K_sg), seisfe_control::SupportRelative", "smc": "the absolute state (Section 3.2: X_s absolute)"},
         "passive_integration": "Newmark average acceleration, KrylovNewton",
         "optimal_passive": "linear bearings k_eff (Eq. 3.10) and linear dampers C(Omega) (Eq. 3.11) per location and direction, Omega the dominant frequency of the free-field component's Fourier spectrum",

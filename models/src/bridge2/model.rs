@@ -21,16 +21,29 @@ pub struct Case {
     pub dampers: bool,
     /// Active control.
     pub active: Option<Active>,
+    /// The bridge.
+    pub geometry: Geometry,
 }
 
 impl Case {
-    /// Bearings only.
+    /// Bearings only, of stiffness `k` (kN/m per bearing), on the default bridge.
     pub fn uncontrolled(k: f64) -> Self {
+        let geometry = Geometry::default();
         Self {
-            bearings: Bearings::Epp(k, BEARING.1),
+            bearings: Bearings::Epp(k, geometry.bearing_dy),
             dampers: false,
             active: None,
+            geometry,
         }
+    }
+    /// The same case on another bridge (elastic-perfectly-plastic bearings take its yield
+    /// displacement).
+    pub fn with_geometry(mut self, geometry: Geometry) -> Self {
+        if let Bearings::Epp(_, dy) = &mut self.bearings {
+            *dy = geometry.bearing_dy;
+        }
+        self.geometry = geometry;
+        self
     }
     /// Bearings and the fluid dampers.
     pub fn initial_passive(k: f64) -> Self {
@@ -61,6 +74,8 @@ pub struct History {
     pub control: Vec<[[f64; 2]; 3]>,
     /// Total deck acceleration at the bridge center `[dir]` (m/s^2).
     pub deck_accel: Vec<[f64; 2]>,
+    /// The bridge of the run.
+    pub geometry: Geometry,
 }
 
 impl History {
@@ -92,7 +107,7 @@ impl History {
         for row in &self.control {
             for (l, r) in row.iter().enumerate() {
                 for f in r {
-                    p = p.max(f.abs() / COUNT[l] as f64);
+                    p = p.max(f.abs() / self.geometry.count[l] as f64);
                 }
             }
         }
@@ -103,7 +118,7 @@ impl History {
     pub fn demands(&self, dir: usize) -> Demands {
         let p = self.bearing_peaks();
         let bearings = (0..3)
-            .flat_map(|l| std::iter::repeat_n(p[l][dir], COUNT[l]))
+            .flat_map(|l| std::iter::repeat_n(p[l][dir], self.geometry.count[l]))
             .collect();
         Demands {
             bearings,
@@ -129,23 +144,27 @@ pub(super) fn zero_length(
 /// The model without support conditions on x, y (rotations of ground and pier nodes
 /// fixed): the caller prescribes or fixes the supports.
 pub(super) fn model(case: &Case) -> Result<Domain, Error> {
+    let g = &case.geometry;
     let mut d = Domain::new(2, 3)?;
-    let (_, _, _, rho) = DECK;
-    let x = [0.0, SPAN, 2.0 * SPAN];
+    let (_, _, _, rho) = g.deck;
+    let x = [0.0, g.span, 2.0 * g.span];
     for (tag, xi) in [(1, x[0]), (2, x[2]), (3, x[1]), (4, x[1]), (5, x[1])] {
         d.add_node(NodeTag(tag), &[xi, 0.0])?;
         d.fix(NodeTag(tag), &[false, false, true])?;
     }
-    d.set_mass(NodeTag(4), &[PIER_MASS.1, PIER_MASS.1, 0.0])?;
-    d.set_mass(NodeTag(5), &[PIER_MASS.0, PIER_MASS.0, 0.0])?;
+    d.set_mass(NodeTag(4), &[g.pier_mass.1, g.pier_mass.1, 0.0])?;
+    d.set_mass(NodeTag(5), &[g.pier_mass.0, g.pier_mass.0, 0.0])?;
     for (i, &tag) in DECK_NODES.iter().enumerate() {
         d.add_node(NodeTag(tag), &[x[i], 0.0])?;
-        let m = rho * SPAN * if i == 1 { 1.0 } else { 0.5 };
-        d.set_mass(NodeTag(tag), &[m, m, m * DECK_WIDTH * DECK_WIDTH / 12.0])?;
+        let m = rho * g.span * if i == 1 { 1.0 } else { 0.5 };
+        d.set_mass(
+            NodeTag(tag),
+            &[m, m, m * g.deck_width * g.deck_width / 12.0],
+        )?;
     }
     // bearings
     for l in 0..3 {
-        let n = COUNT[l] as f64;
+        let n = g.count[l] as f64;
         let mats: Vec<Box<dyn UniaxialMaterial>> = match &case.bearings {
             Bearings::Epp(k, dy) => {
                 let b = ElastomericBearing {
@@ -170,7 +189,7 @@ pub(super) fn model(case: &Case) -> Result<Domain, Error> {
         if case.dampers {
             let mats: Vec<Box<dyn UniaxialMaterial>> = (0..2)
                 .map(|_| -> Result<Box<dyn UniaxialMaterial>, Error> {
-                    Ok(Box::new(Viscous::new(n * DAMPER.0, DAMPER.1)?))
+                    Ok(Box::new(Viscous::new(n * g.damper.0, g.damper.1)?))
                 })
                 .collect::<Result<_, _>>()?;
             zero_length(
@@ -184,18 +203,18 @@ pub(super) fn model(case: &Case) -> Result<Domain, Error> {
     }
     // SSI and column
     let ssi = SsiFoundation {
-        springs: vec![(1, SSI.0, SSI.1), (2, SSI.0, SSI.1)],
+        springs: vec![(1, g.ssi.0, g.ssi.1), (2, g.ssi.0, g.ssi.1)],
     };
     d.add_element_with(EleTag(4), &[NodeTag(3), NodeTag(4)], |idx, coords| {
         ssi.element(idx, coords, 2, 3, Orientation::default())
     })?;
-    let (k, dy, b) = COLUMN;
+    let (k, dy, b) = g.column;
     let col = || -> Result<Box<dyn UniaxialMaterial>, Error> {
         Ok(Box::new(Steel01::new(k * dy, k, b)?))
     };
     zero_length(&mut d, 5, [4, 5], vec![col()?, col()?], &[1, 2])?;
     // deck
-    let (e, a, i, _) = DECK;
+    let (e, a, i, _) = g.deck;
     for (tag, n) in [(6, [11, 12]), (7, [12, 13])] {
         d.add_element_with(
             EleTag(tag),
@@ -269,7 +288,7 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Error> 
         Some(a) => {
             let (ss, _, r) = state_space(case)?;
             let (_, design, _) = state_space(&design_case(case))?;
-            let inner = controller(&ss, &design, a)?;
+            let inner = controller(&ss, &design, a, &case.geometry)?;
             // coordinates of each controller: see [`Active`]
             let (measured, form): (Box<dyn Controller>, _) = match a {
                 Active::Lqr { .. } => {
@@ -300,7 +319,10 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Error> 
     );
     let dt = inp.dt / substeps as f64;
     let steps = (inp.samples - 1) * substeps;
-    let mut h = History::default();
+    let mut h = History {
+        geometry: case.geometry,
+        ..History::default()
+    };
     for _ in 0..steps {
         analysis.step(&mut d, dt)?;
         let mut bearing = [[0.0; 2]; 3];

@@ -23,7 +23,7 @@ fn quasi_static_influence_is_a_rigid_body_motion() {
 fn smc_surface_is_stable_for_every_isolation_system() {
     for k in [2500.0, 5000.0, 10000.0, 15000.0] {
         let (_, design, _) = state_space(&design_case(&Case::uncontrolled(k))).unwrap();
-        let surface = smc_surface(&design, SMC_WEIGHT_SCALE).unwrap();
+        let surface = smc_surface(&design, SMC_WEIGHT_SCALE, &Geometry::default()).unwrap();
         let eig = surface.reduced.eigenvalues().unwrap();
         let max_re = eig.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
         assert!(max_re < 0.0, "k = {k}: eigenvalue real part {max_re}");
@@ -47,7 +47,7 @@ fn equivalent_damping_dissipates_the_bearing_loop() {
     let Bearings::Epp(k_sec, _) = design.bearings else {
         panic!("design bearings are EPP")
     };
-    let c = equivalent_bearing_damping(&design.bearings)[0] / COUNT[0] as f64;
+    let c = equivalent_bearing_damping(&design.geometry, &design.bearings)[0] / COUNT[0] as f64;
     let omega = (10.0 * k_sec / (DECK.3 * 2.0 * SPAN)).sqrt();
     let d = DESIGN_BEARING_DISPLACEMENT;
     let b = ElastomericBearing {
@@ -76,21 +76,34 @@ fn equivalent_damping_dissipates_the_bearing_loop() {
     assert!((w - viscous).abs() < 1e-3 * w, "{w} vs {viscous}");
 }
 
-/// The longitudinal isolated mode: the rigid deck (mass `rho 2 L`) on the ten bearings,
-/// the pier bearings in series with the column and the SSI spring,
-/// `T = 2 pi sqrt(m / k)` within 2 % (the pier and pile-cap masses shift it slightly).
+/// The longitudinal isolated mode: the rigid deck (mass `rho 2 L`) on the bearings, the
+/// pier bearings in series with the column and the SSI spring, `T = 2 pi sqrt(m / k)`
+/// within 2 % (the pier and pile-cap masses shift it slightly); on the default bridge and
+/// on one with other spans, deck, bearing counts, column and foundation.
 #[test]
 fn longitudinal_isolation_period() {
-    let (ss, _, _) = state_space(&Case::uncontrolled(BEARING.0)).unwrap();
-    let k = |n: usize| n as f64 * BEARING.0;
-    let pier = 1.0 / (1.0 / k(COUNT[1]) + 1.0 / COLUMN.0 + 1.0 / SSI.0);
-    let k_total = k(COUNT[0]) + k(COUNT[2]) + pier;
-    let m = DECK.3 * 2.0 * SPAN;
-    let t_closed = 2.0 * std::f64::consts::PI * (m / k_total).sqrt();
-    // the lowest eigenvalue of M^-1 K on the longitudinal DOFs (indices 0..5)
-    let mk = Mat::from_fn(5, 5, |i, j| ss.stiffness()[(i, j)] / ss.mass()[(i, i)]);
-    let eig = mk.eigenvalues().unwrap();
-    let w2 = eig.iter().map(|z| z.re).fold(f64::INFINITY, f64::min);
-    let t = 2.0 * std::f64::consts::PI / w2.sqrt();
-    assert!((t - t_closed).abs() < 0.02 * t_closed, "{t} vs {t_closed}");
+    let other = Geometry {
+        span: 45.0,
+        deck: (3.0e7, 5.0, 50.0, 11.0),
+        count: [2, 4, 2],
+        column: (6.0e5, 0.02, 0.05),
+        ssi: (2.0e6, 1.0e4),
+        pier_mass: (150.0, 250.0),
+        ..Geometry::default()
+    };
+    for g in [Geometry::default(), other] {
+        let case = Case::uncontrolled(BEARING.0).with_geometry(g);
+        let (ss, _, _) = state_space(&case).unwrap();
+        let k = |n: usize| n as f64 * BEARING.0;
+        let pier = 1.0 / (1.0 / k(g.count[1]) + 1.0 / g.column.0 + 1.0 / g.ssi.0);
+        let k_total = k(g.count[0]) + k(g.count[2]) + pier;
+        let m = g.deck.3 * 2.0 * g.span;
+        let t_closed = 2.0 * std::f64::consts::PI * (m / k_total).sqrt();
+        // the lowest eigenvalue of M^-1 K on the longitudinal DOFs (indices 0..5)
+        let mk = Mat::from_fn(5, 5, |i, j| ss.stiffness()[(i, j)] / ss.mass()[(i, i)]);
+        let eig = mk.eigenvalues().unwrap();
+        let w2 = eig.iter().map(|z| z.re).fold(f64::INFINITY, f64::min);
+        let t = 2.0 * std::f64::consts::PI / w2.sqrt();
+        assert!((t - t_closed).abs() < 0.02 * t_closed, "{t} vs {t_closed}");
+    }
 }

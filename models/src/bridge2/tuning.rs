@@ -8,18 +8,20 @@ use super::*;
 /// (bearing force minus the control force on the deck), at the record's dominant frequency.
 /// Directions without input keep the nominal bearing stiffness and no damping. Also
 /// returns the locations whose effective stiffness had to be raised to a tenth of nominal.
+/// The design is on the bridge of the run.
 pub fn optimal_passive(
     h: &History,
     inp: &Input,
     k_nominal: f64,
 ) -> Result<(Case, Vec<String>), Error> {
+    let count = h.geometry.count;
     let mut clamped = Vec::new();
     let mut k = [[0.0; 2]; 3];
     let mut c = [[0.0; 2]; 3];
     for l in 0..3 {
         for dir in 0..2 {
             let Some(omega) = inp.omega[dir] else {
-                k[l][dir] = k_nominal * COUNT[l] as f64;
+                k[l][dir] = k_nominal * count[l] as f64;
                 continue;
             };
             let disp: Vec<f64> = h.bearing.iter().map(|r| r[l][dir]).collect();
@@ -32,7 +34,7 @@ pub fn optimal_passive(
             let e = equivalent_linear(&disp, &force, omega)?;
             // an active force that overcompensates the bearing leaves a loop of negative
             // slope, which no passive bearing has: keep a tenth of the nominal stiffness
-            let floor = 0.1 * k_nominal * COUNT[l] as f64;
+            let floor = 0.1 * k_nominal * count[l] as f64;
             if e.k_eff.is_nan() || e.k_eff <= floor {
                 clamped.push(format!(
                     "{} {}: k_eff {:.0} kN/m raised to {floor:.0}",
@@ -48,6 +50,7 @@ pub fn optimal_passive(
             bearings: Bearings::Linear(k, c),
             dampers: false,
             active: None,
+            geometry: h.geometry,
         },
         clamped,
     ))

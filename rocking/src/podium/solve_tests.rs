@@ -186,7 +186,7 @@ fn ensemble_matches_single_runs() {
         .iter()
         .map(|a| TypeA::new(a * G, 0.6).unwrap())
         .collect();
-    let runs: Vec<PodiumRun> = pulses
+    let runs: Vec<PodiumRun<'_>> = pulses
         .iter()
         .map(|e| PodiumRun {
             x: e,

@@ -418,7 +418,7 @@ fn smc_sensitivity(
         &'a seisfe::motions::GroundMotion,
         f64,
     );
-    let variants: Vec<Variant> = vec![
+    let variants: Vec<Variant<'_>> = vec![
         (
             "baseline: device form, per-actuator u_max, delta 1e6 kN t/m",
             Box::new(base()?),
