@@ -81,7 +81,7 @@ fn opposite_extreme(disp: &[f64], peak: usize, s: f64, forward: bool) -> Option<
 }
 
 /// Eq. 3.10-3.11 from the displacement and total-force histories (same sampling) and the
-/// dominant circular frequency `omega > 0` (rad/s, e.g. [`crate::dominant_frequency`]).
+/// dominant circular frequency `omega > 0` (rad/s, e.g. [`crate::dominant_frequency()`]).
 /// Errors on mismatched lengths, non-finite samples, or a history without a cycle (no
 /// displacement of both signs).
 pub fn equivalent_linear(

@@ -52,6 +52,8 @@ impl Control {
         self.done.fetch_add(systems, Ordering::Relaxed);
     }
 
+    /// Sets the progress to `systems` (the wgpu backend reports per dispatch).
+    #[cfg(feature = "wgpu")]
     pub(crate) fn set_done(&self, systems: usize) {
         self.done.store(systems, Ordering::Relaxed);
     }

@@ -1,5 +1,5 @@
 //! `reference/frame_modal_pdelta`, fiber variants: the 9-story 3-bay steel moment frame of
-//! [`frame9`](crate::frame9) with every member a `forceBeamColumn` (Lobatto 5) of a W-shape
+//! [`frame9`] with every member a `forceBeamColumn` (Lobatto 5) of a W-shape
 //! fiber section of Steel02 (`model.py`: each flange 4 fibers through `tf`, the web 16 fibers
 //! along `d - 2 tf`, one fiber across the width; Steel02(345e3 kPa, 2e8 kPa, 0.01, 18, 0.925,
 //! 0.15)); columns P-Delta, beams linear. Gravity by load control, then El Centro x `scale`

@@ -7,7 +7,7 @@
 //! reading OpenSees reference results is the caller's (the validation crate's) business.
 //! Errors are this crate's [`Error`].
 //!
-//! * [`shear_building`]: the inelastic shear building of Chapter 2 (Table 2.2);
+//! * [`shear_building`](mod@shear_building): the inelastic shear building of Chapter 2 (Table 2.2);
 //! * [`frame`]: plane moment frames and regular 3D frames of elastic beam-columns;
 //! * [`frame9`], [`frame9_fiber`]: the 9-story steel frame of `reference/frame_modal_pdelta`;
 //! * [`hit3`]: the 3-story device frame of Section 2.4, monolithic and partitioned;

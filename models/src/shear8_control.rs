@@ -3,7 +3,7 @@
 //! weights, SMC with `alpha* = 0.9`, `u_max = 8500 kN`, `delta = 1e6`), runs of the nonlinear
 //! FE model with the controller inside the alpha-OS integration
 //! ([`seisfe_control::ControlledAlphaOs`]), runs of the reduced linear shear model
-//! ([`seisfe_control::simulate`]) and passive runs with per-story nonlinear viscous dampers.
+//! ([`seisfe_control::simulate()`]) and passive runs with per-story nonlinear viscous dampers.
 
 use crate::excitation::{ground_acceleration_series, uniform_excitation};
 use crate::shear_building::{shear_building_per_story, StoryDampers};
