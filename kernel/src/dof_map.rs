@@ -222,7 +222,9 @@ impl DofMap {
         &self.sp_terms[self.sp_ptr[i]..self.sp_ptr[i + 1]]
     }
 
-    /// Whether flat DOF `i` is exactly one unknown (not fixed, not constrained).
+    /// The unknown flat DOF `i` equals, if it is exactly one unknown with coefficient 1: a
+    /// free DOF, or one made equal to a free DOF (`equalDOF`); `None` for fixed DOFs and
+    /// combinations (rigid links).
     pub fn equation_of(&self, i: usize) -> Option<usize> {
         match (self.eq_terms(i), self.sp_terms(i)) {
             ([(eq, c)], []) if *c == 1.0 => Some(*eq),
