@@ -1,5 +1,7 @@
-//! `seisfe-validation list` / `run ID... --out DIR [--quick]` (ARCHITECTURE.md).
+//! `seisfe-validation list` / `run ID... --out DIR [--quick]` (ARCHITECTURE.md): each entry's
+//! JSON, SVG and PNG, and `DIR/index.html`, the report of the run.
 
+use seisfe_validation::html::{write_index, Ran};
 use seisfe_validation::{registry, run_entry, RunOptions};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -56,8 +58,11 @@ fn main() -> ExitCode {
                 sel
             };
             let mut failed = 0;
+            let start = std::time::Instant::now();
+            let mut ran = Vec::new();
             for e in selected {
-                match run_entry(e, &opts, &out) {
+                let result = run_entry(e, &opts, &out);
+                match &result {
                     Ok(r) => {
                         let bad = r.checks.iter().filter(|c| !c.pass).count();
                         println!(
@@ -82,7 +87,21 @@ fn main() -> ExitCode {
                         failed += 1;
                     }
                 }
+                ran.push(Ran {
+                    entry: e,
+                    result: result.map_err(|err| err.to_string()),
+                });
             }
+            let seconds = start.elapsed().as_secs_f64();
+            if let Err(err) = write_index(&out, &ran, opts.quick, seconds) {
+                eprintln!("writing {}: {err}", out.join("index.html").display());
+                return ExitCode::FAILURE;
+            }
+            println!(
+                "{} entries in {seconds:.0} s; report: {}",
+                ran.len(),
+                out.join("index.html").display()
+            );
             if failed > 0 {
                 ExitCode::FAILURE
             } else {

@@ -95,7 +95,7 @@ pub fn registry() -> Vec<Entry> {
     crate::entries::all()
 }
 
-/// Runs one entry and writes `out/ID.json` and `out/ID.svg`.
+/// Runs one entry and writes `out/ID.json`, and its figure as `out/ID.svg` and `out/ID.png`.
 pub fn run_entry(
     entry: &Entry,
     opts: &RunOptions,
@@ -119,11 +119,12 @@ pub fn run_entry(
         serde_json::to_string_pretty(&report).map_err(|e| ValidationError::Other(e.to_string()))?;
     std::fs::write(out.join(format!("{}.json", entry.id)), json).map_err(io)?;
     if let Some(plot) = &outcome.plot {
-        std::fs::write(
-            out.join(format!("{}.svg", entry.id)),
-            crate::plot::to_svg(plot),
-        )
-        .map_err(io)?;
+        let svg = crate::plot::to_svg(plot)
+            .map_err(|e| ValidationError::Other(format!("{}: {e}", entry.id)))?;
+        let png = crate::plot::png(&svg)
+            .map_err(|e| ValidationError::Other(format!("{}: {e}", entry.id)))?;
+        std::fs::write(out.join(format!("{}.svg", entry.id)), svg).map_err(io)?;
+        std::fs::write(out.join(format!("{}.png", entry.id)), png).map_err(io)?;
     }
     Ok(report)
 }

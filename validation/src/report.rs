@@ -82,21 +82,27 @@ impl Check {
     }
 }
 
-/// A line of a plot.
+/// A line, a set of markers or a group of bars of a plot panel.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
     /// Legend label.
     pub label: String,
-    /// Points.
+    /// Points (for bars: `(category index, value)`).
     pub points: Vec<(f64, f64)>,
     /// Draw markers instead of a line.
     pub markers: bool,
+    /// The dissertation's printed values (drawn as open squares, or as pale outlined bars,
+    /// in the colour of the computed series of the same rank).
+    pub printed: bool,
 }
 
-/// A 2D plot of several series.
+/// A figure: one panel (its own series) followed by further [`Plot::panels`], as the
+/// dissertation's figures of several parts. A panel is a line plot, or grouped bars when
+/// [`Plot::categories`] is not empty (a table: each series one bar per category).
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Plot {
-    /// Title.
+    /// Title (of the first panel; of the whole figure when this plot has no series of its
+    /// own but panels).
     pub title: String,
     /// x axis label.
     pub x_label: String,
@@ -104,6 +110,14 @@ pub struct Plot {
     pub y_label: String,
     /// The lines.
     pub series: Vec<Series>,
+    /// Category names of a grouped-bar panel (empty: a line plot).
+    pub categories: Vec<String>,
+    /// Further panels, drawn after this one in a grid.
+    pub panels: Vec<Plot>,
+    /// Columns of the panel grid (0: up to 2).
+    pub columns: usize,
+    /// Least y range to show `(lo, hi)` (the data may widen it).
+    pub y_range: Option<(f64, f64)>,
 }
 
 impl Plot {
@@ -113,28 +127,97 @@ impl Plot {
             title: title.into(),
             x_label: x_label.into(),
             y_label: y_label.into(),
-            series: Vec::new(),
+            ..Self::default()
         }
     }
 
-    /// Adds a line.
-    pub fn line(mut self, label: &str, points: Vec<(f64, f64)>) -> Self {
+    /// A figure of several panels under a common title (add them with [`Plot::panel`]).
+    pub fn figure(title: &str) -> Self {
+        Self::new(title, "", "")
+    }
+
+    /// A grouped-bar panel (a table): one bar per category and series
+    /// ([`Plot::group`], [`Plot::printed_group`]); name the categories' axis with
+    /// [`Plot::x_label`].
+    pub fn bars(title: &str, y_label: &str, categories: &[&str]) -> Self {
+        Self {
+            categories: categories.iter().map(|c| c.to_string()).collect(),
+            ..Self::new(title, "", y_label)
+        }
+    }
+
+    /// Sets the x axis label.
+    pub fn x_label(mut self, label: &str) -> Self {
+        self.x_label = label.into();
+        self
+    }
+
+    fn push(mut self, label: &str, points: Vec<(f64, f64)>, markers: bool, printed: bool) -> Self {
         self.series.push(Series {
             label: label.into(),
             points,
-            markers: false,
+            markers,
+            printed,
         });
         self
     }
 
+    /// Adds a line.
+    pub fn line(self, label: &str, points: Vec<(f64, f64)>) -> Self {
+        self.push(label, points, false, false)
+    }
+
     /// Adds markers.
-    pub fn markers(mut self, label: &str, points: Vec<(f64, f64)>) -> Self {
-        self.series.push(Series {
-            label: label.into(),
-            points,
-            markers: true,
-        });
+    pub fn markers(self, label: &str, points: Vec<(f64, f64)>) -> Self {
+        self.push(label, points, true, false)
+    }
+
+    /// Adds the dissertation's printed values (open squares).
+    pub fn printed(self, label: &str, points: Vec<(f64, f64)>) -> Self {
+        self.push(label, points, true, true)
+    }
+
+    /// Adds a group of bars, one value per category (NaN: no bar).
+    pub fn group(self, label: &str, values: &[f64]) -> Self {
+        let pts = values.iter().enumerate().map(|(i, &v)| (i as f64, v)).collect();
+        self.push(label, pts, false, false)
+    }
+
+    /// Adds the dissertation's printed values of a table as a group of bars.
+    pub fn printed_group(self, label: &str, values: &[f64]) -> Self {
+        let pts = values.iter().enumerate().map(|(i, &v)| (i as f64, v)).collect();
+        self.push(label, pts, false, true)
+    }
+
+    /// Adds a further panel.
+    pub fn panel(mut self, panel: Plot) -> Self {
+        self.panels.push(panel);
         self
+    }
+
+    /// Sets the columns of the panel grid.
+    pub fn columns(mut self, columns: usize) -> Self {
+        self.columns = columns;
+        self
+    }
+
+    /// Shows at least `lo..hi` on the y axis.
+    pub fn y_range(mut self, lo: f64, hi: f64) -> Self {
+        self.y_range = Some((lo, hi));
+        self
+    }
+
+    /// The panels to draw: this plot (when it has series) and every further panel, nested
+    /// ones flattened.
+    pub fn all_panels(&self) -> Vec<&Plot> {
+        let mut v = Vec::new();
+        if !self.series.is_empty() || self.panels.is_empty() {
+            v.push(self);
+        }
+        for p in &self.panels {
+            v.extend(p.all_panels());
+        }
+        v
     }
 }
 

@@ -145,6 +145,31 @@ impl Column {
     }
 }
 
+impl ColumnModel {
+    /// Initial condition of free rocking (OpenSees `setNodeDisp`): turns the column (base
+    /// to top) rigidly by `theta` about its base node (`θ > 0`: top towards `+x`) and lifts
+    /// it by `lift`, on top of the committed (gravity) state; velocities stay zero. A body
+    /// lifted on one edge of a base of half-width `b` has `lift = b sin |θ|` (its pivot then
+    /// moves inwards by `b (1 - cos θ)`, second order in `θ`).
+    pub fn tilt(&mut self, theta: f64, lift: f64) -> Result<(), FeError> {
+        let (s, c) = theta.sin_cos();
+        for tag in self.base.0..=self.top.0 {
+            let node = NodeTag(tag);
+            let y = self.domain.coords(node)?[1] - self.domain.coords(self.base)?[1];
+            let d = &mut self.domain;
+            let (ux, uy, rz) = (
+                d.node_disp(node, 0)?,
+                d.node_disp(node, 1)?,
+                d.node_disp(node, 2)?,
+            );
+            d.set_node_disp(node, 0, ux + y * s)?;
+            d.set_node_disp(node, 1, uy + lift + y * (c - 1.0))?;
+            d.set_node_disp(node, 2, rz - theta)?;
+        }
+        Ok(())
+    }
+}
+
 impl ColumnBeams {
     /// One beam-column between the nodes `n` at `c`.
     fn element(&self, n: &[NodeIdx], c: &[&[f64]]) -> Result<Box<dyn Element>, ElementError> {

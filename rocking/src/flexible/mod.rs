@@ -7,7 +7,9 @@ mod solve;
 
 pub use column::FlexibleColumn;
 pub use impact::{impact, impact_by, ImpactLaw, ImpactMechanism, ImpactOutcome};
-pub use solve::{rock_flexible, rock_flexible_by, FlexibleImpact, FlexibleResponse};
+pub use solve::{
+    rock_flexible, rock_flexible_by, rock_flexible_from, FlexibleImpact, FlexibleResponse,
+};
 
 #[cfg(test)]
 mod impact_tests;

@@ -193,19 +193,58 @@ pub fn rock_flexible_by(
     ag: &dyn Excitation,
     opts: &RockingOptions,
 ) -> Result<FlexibleResponse, RockingError> {
+    solve(col, law, ag, opts, Mode::Contact, [0.0; 4])
+}
+
+/// Free rocking released from rest at the rotation `theta0` (`!= 0`, `|theta0| < α`; the
+/// footing lifted on one side, the column undeformed: `θ = θ0`, `θ' = u = u' = 0`), under
+/// `ag` (zero for free vibration), with the given impact law.
+pub fn rock_flexible_from(
+    col: &FlexibleColumn,
+    law: ImpactLaw,
+    ag: &dyn Excitation,
+    theta0: f64,
+    opts: &RockingOptions,
+) -> Result<FlexibleResponse, RockingError> {
+    if !(theta0 != 0.0 && theta0.abs() < col.alpha()) {
+        return Err(RockingError::BadParameter {
+            model: MODEL,
+            name: "theta0",
+            value: theta0,
+            reason: "must be nonzero and below the slenderness alpha",
+        });
+    }
+    solve(
+        col,
+        law,
+        ag,
+        opts,
+        Mode::Rock(theta0.signum()),
+        [theta0, 0.0, 0.0, 0.0],
+    )
+}
+
+fn solve(
+    col: &FlexibleColumn,
+    law: ImpactLaw,
+    ag: &dyn Excitation,
+    opts: &RockingOptions,
+    mode: Mode,
+    y0: [f64; 4],
+) -> Result<FlexibleResponse, RockingError> {
     let ode = opts.ode(MODEL)?;
     let mut sys = System {
         col,
         law,
         ag,
         opts,
-        mode: Mode::Contact,
+        mode,
         impacts: Vec::new(),
         uplifts: Vec::new(),
         recent: VecDeque::new(),
         overturned: None,
     };
-    let tr = integrate(&mut sys, 0.0, [0.0; 4], opts.t_end.max(0.0), &ode).map_err(|source| {
+    let tr = integrate(&mut sys, 0.0, y0, opts.t_end.max(0.0), &ode).map_err(|source| {
         RockingError::Ode {
             model: MODEL,
             source,

@@ -13,7 +13,8 @@ use seisfe::models::wall_frame::{
 };
 use seisfe::motions::pulses::TypeA;
 use seisfe::motions::{Excitation, GroundMotion};
-use seisfe::rocking::fe::{FeHistory, SpringModel, TransientOptions};
+use seisfe::rocking::fe::{FeHistory, RockingPier, SpringModel, TransientOptions};
+use seisfe::rocking::flexible::{rock_flexible_from, FlexibleResponse, ImpactLaw, ImpactMechanism};
 use seisfe::rocking::rigid::{rock, BlockState, RigidBlock, RockingResponse};
 use seisfe::rocking::RockingOptions;
 use seisfe_control::{EquivalentAverage, NoniterativeDesign, ShearBuilding};
@@ -412,6 +413,7 @@ pub(super) fn inputs(t_end: f64, quick: bool) -> serde_json::Value {
     })
 }
 
+<<<<<<< HEAD
 // --- the 9-story wall-frame building of Section 5.4 (fig5.20-fig5.29, table5.6) ----------
 
 /// The fixed-base and the rocking building under one motion.
@@ -519,4 +521,157 @@ pub(super) fn wall_frame_inputs() -> serde_json::Value {
         "analysis": "Newmark average acceleration, Newton, NormDispIncr 1e-6 in (fallbacks KrylovNewton, NewtonLineSearch, 4 halvings)",
         "outputs": "exterior column = the far column line (x = 1200 in), interior = the middle line (x = 600 in); drift of the rocking model = story drift ratio minus the rocking rotation theta (Fig. 5.27); column base shear = sum over the five first-story columns; wall base moment and curvature at the first integration point of the first wall element",
     })
+=======
+// --- the rigid Chen pier in free rocking, in closed form (fig4.10, fig4.28) ---------------
+
+/// A rigid pier of point masses: the deck `m` at height `h` over the footing centre, the
+/// footing `m_b` at its centre, on a footing of half-width `b`; released from rest at
+/// `θ0` it rocks on the corners. Conservation of energy between impacts and of angular
+/// momentum about the new corner at an impact (Housner 1963) give the whole free rocking
+/// in closed form, independently of the ODE and FE solvers.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct RigidPier {
+    /// Deck mass.
+    pub m: f64,
+    /// Footing mass.
+    pub m_b: f64,
+    /// Deck height over the footing.
+    pub h: f64,
+    /// Footing half-width.
+    pub b: f64,
+    /// Gravity.
+    pub g: f64,
+}
+
+impl RigidPier {
+    /// The rigid counterpart of an FE / analytical pier.
+    pub fn of(p: &RockingPier) -> Self {
+        Self {
+            m: p.m,
+            m_b: p.m_b,
+            h: p.height,
+            b: p.b,
+            g: p.g,
+        }
+    }
+
+    /// Moment of inertia about a corner, `m (h² + b²) + m_b b²`.
+    pub fn inertia(&self) -> f64 {
+        self.m * (self.h * self.h + self.b * self.b) + self.m_b * self.b * self.b
+    }
+
+    /// Potential energy at the rotation `θ >= 0` (heights over the pivot).
+    fn potential(&self, theta: f64) -> f64 {
+        let (s, c) = theta.sin_cos();
+        self.g * (self.m * (self.b * s + self.h * c) + self.m_b * self.b * s)
+    }
+
+    /// Angular velocity after / before an impact: angular momentum about the new corner,
+    /// `(m (h² - b²) - m_b b²) / I_o`.
+    pub fn restitution(&self) -> f64 {
+        (self.m * (self.h * self.h - self.b * self.b) - self.m_b * self.b * self.b)
+            / self.inertia()
+    }
+
+    /// Time to fall from rest at `θ0 > 0` to `θ = 0`: `∫ dθ / θ'` with
+    /// `I_o θ'² / 2 = V(θ0) - V(θ)`, by the midpoint rule in `s` (`θ = θ0 (1 - s²)`, which
+    /// removes the inverse-square-root end singularity).
+    pub fn fall_time(&self, theta0: f64) -> f64 {
+        let n = 4000;
+        let io = self.inertia();
+        let v0 = self.potential(theta0);
+        (0..n)
+            .map(|k| {
+                let s = (k as f64 + 0.5) / n as f64;
+                let th = theta0 * (1.0 - s * s);
+                let w = (2.0 * (v0 - self.potential(th)) / io).sqrt();
+                2.0 * theta0 * s / w / n as f64
+            })
+            .sum()
+    }
+
+    /// The peak after an impact from the peak `theta`: the kinetic energy `r² (V(θ) - V(0))`
+    /// lifts it to `θ1` with `V(θ1) - V(0)` equal to it (bisection to 1e-14).
+    pub fn next_peak(&self, theta: f64) -> f64 {
+        let e = self.restitution().powi(2) * (self.potential(theta) - self.potential(0.0));
+        let (mut lo, mut hi) = (0.0, theta);
+        while hi - lo > 1e-14 {
+            let mid = 0.5 * (lo + hi);
+            if self.potential(mid) - self.potential(0.0) < e {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    /// The first `n` impacts of free rocking from rest at `θ0`: `(time, peak after it)`.
+    pub fn impacts(&self, theta0: f64, n: usize) -> Vec<(f64, f64)> {
+        let (mut t, mut peak) = (self.fall_time(theta0), theta0);
+        let mut out = Vec::new();
+        for _ in 0..n {
+            peak = self.next_peak(peak);
+            out.push((t, peak));
+            t += 2.0 * self.fall_time(peak);
+        }
+        out
+    }
+}
+
+/// The Chen (2017) pier ([`RockingPier::chen2017`]) with the column frequency `freq` (Hz).
+pub(super) fn chen_pier(freq: f64) -> RockingPier {
+    RockingPier {
+        freq,
+        ..RockingPier::chen2017()
+    }
+}
+
+/// Free rocking of the analytical model of `pier` (full-contact impacts, Eq. 4.22)
+/// released from rest at `theta0`, for `t_end`, sampled every millisecond.
+pub(super) fn free_rocking(
+    pier: &RockingPier,
+    theta0: f64,
+    t_end: f64,
+) -> Result<FlexibleResponse, ValidationError> {
+    let col = pier.analytical()?;
+    let mut opts = RockingOptions::new(t_end);
+    opts.output_dt = 1e-3;
+    Ok(rock_flexible_from(
+        &col,
+        ImpactLaw::Mechanism(ImpactMechanism::FullContact),
+        &Quiet,
+        theta0,
+        &opts,
+    )?)
+}
+
+/// Impacts of a rotation history (changes of sign of `θ`, through an exact zero or
+/// linearly interpolated; a change within `min_gap` of the last one is the same impact
+/// rebounding) and the peak `|θ|` of the excursion after each: `(time, peak)`.
+pub(super) fn impacts_of(t: &[f64], theta: &[f64], min_gap: f64) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut last: Option<(f64, f64)> = None; // the last nonzero sample
+    let mut zero_at: Option<f64> = None; // the first exact zero after it
+    for (&tk, &x) in t.iter().zip(theta) {
+        if x == 0.0 {
+            zero_at = zero_at.or(Some(tk));
+            continue;
+        }
+        if let Some((tp, xp)) = last {
+            if (xp > 0.0) != (x > 0.0) {
+                let tc = zero_at.unwrap_or(tp + (tk - tp) * xp / (xp - x));
+                if out.last().is_none_or(|l| tc - l.0 > min_gap) {
+                    out.push((tc, 0.0));
+                }
+            }
+        }
+        if let Some(l) = out.last_mut() {
+            l.1 = l.1.max(x.abs());
+        }
+        last = Some((tk, x));
+        zero_at = None;
+    }
+    out
+>>>>>>> 2ab32c6 (validation: figures drawn by plotters (panels, grouped bars with the printed values, nice ticks, legends below), PNG beside every SVG (resvg, embedded DejaVu Sans), index.html report; entries fig4.10, fig4.28, fig3.8; rocking: free rocking from an initial tilt (rock_flexible_from, ColumnModel::tilt))
 }

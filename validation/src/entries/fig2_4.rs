@@ -126,6 +126,15 @@ fn differences(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+fn strategy_name(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Isolation => "base isolation",
+        Strategy::MrDamper => "MR damper at the first floor",
+        Strategy::ViscousDampers => "nonlinear viscous dampers",
+        Strategy::IsolationDamper => "isolation plus nonlinear damper",
+    }
+}
+
 fn level_name(l: usize) -> String {
     if l < 3 {
         format!("story {}", l + 1)
@@ -232,24 +241,26 @@ fn run(s: Strategy, opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "max_diff_over_peak_vs_alpha_os": {"drift": d_os[l].0, "accel": a_os[l].0},
         }));
     }
-    let mut plot = Plot::new(
-        "Drift histories: whole model (Newmark) lines, hybrid (alpha-OS) markers",
-        "time (s)",
-        "drift (m)",
-    );
+    // one panel per level: the stories' drifts are an order below the isolator's
+    let mut plot = Plot::figure(&format!(
+        "Drift histories, whole model (Newmark, lines) and hybrid (alpha-OS, markers): {}",
+        strategy_name(s)
+    ));
     let every = (part.t.len() / 600).max(1);
     for l in 0..s.levels() {
         let pts = |h: &History, e: usize| -> Vec<(f64, f64)> {
             h.t.iter()
                 .zip(&h.drift[l])
                 .step_by(e)
-                .map(|(&t, &x)| (t, x))
+                .map(|(&t, &x)| (t, 1e3 * x))
                 .collect()
         };
         let name = level_name(l);
-        plot = plot
-            .line(&format!("{name}, whole"), pts(&mono, every / 2 + 1))
-            .markers(&format!("{name}, hybrid"), pts(&part, 4 * every));
+        plot = plot.panel(
+            Plot::new(&name, "time (s)", "drift (mm)")
+                .line("whole model", pts(&mono, every / 2 + 1))
+                .markers("hybrid", pts(&part, 4 * every)),
+        );
     }
     Ok(Outcome {
         inputs: json!({

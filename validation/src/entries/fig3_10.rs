@@ -59,18 +59,13 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         }
         table.push(json!({"bearing_k_kN_m": k, "J_star": CASES.iter().zip(&s.j).map(|(n, j)| (n.to_string(), json!(j))).collect::<serde_json::Map<_, _>>()}));
     }
-    let mut plot = Plot::new(
-        "Figure 3.10: J* against bearing stiffness (L: longitudinal, T: transverse)",
-        "bearing elastic stiffness (kN/m)",
-        "performance index J*",
-    );
-    for (dir, tag) in ["L", "T"].iter().enumerate() {
+    let mut plot = Plot::figure("Figure 3.10: J* against the bearing stiffness");
+    for (dir, dname) in DIRECTIONS.iter().enumerate() {
+        let mut panel = Plot::new(dname, "bearing elastic stiffness (kN/m)", "performance index J*");
         for (c, name) in CASES.iter().enumerate() {
-            plot = plot.line(
-                &format!("{name} ({tag})"),
-                lines[dir * CASES.len() + c].clone(),
-            );
+            panel = panel.line(name, lines[dir * CASES.len() + c].clone());
         }
+        plot = plot.panel(panel);
     }
     let mut inputs = model_json();
     inputs["record"] = json!("Newhall (RSN1044 360 transverse, 090 longitudinal)");

@@ -53,18 +53,23 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         table.push(json!({"record": RECORDS[r].0, "transverse": RECORDS[r].1, "longitudinal": RECORDS[r].2,
             "J_star": CASES.iter().zip(&s.j).map(|(n, j)| (n.to_string(), json!(j))).collect::<serde_json::Map<_, _>>()}));
     }
-    let mut plot = Plot::new(
-        "Figure 3.11: J* per record (1 Rinaldi, 2 Sylmar, 3 Cape Mendocino; L/T direction)",
-        "record",
-        "performance index J*",
-    );
-    for (dir, tag) in ["L", "T"].iter().enumerate() {
+    let names: Vec<&str> = records.iter().map(|&r| RECORDS[r].0).collect();
+    let mut plot = Plot::figure("Figure 3.11: J* per record");
+    for (dir, dname) in DIRECTIONS.iter().enumerate() {
+        let mut panel = Plot::bars(dname, "performance index J*", &names);
         for (c, name) in CASES.iter().enumerate() {
-            plot = plot.markers(
-                &format!("{name} ({tag})"),
-                lines[dir * CASES.len() + c].clone(),
-            );
+            // one value per record, NaN where the record has no component in `dir`
+            let values: Vec<f64> = (0..names.len())
+                .map(|i| {
+                    lines[dir * CASES.len() + c]
+                        .iter()
+                        .find(|p| (p.0 - (i + 1) as f64).abs() < 0.5)
+                        .map_or(f64::NAN, |p| p.1)
+                })
+                .collect();
+            panel = panel.group(name, &values);
         }
+        plot = plot.panel(panel);
     }
     let mut inputs = model_json();
     inputs["records"] = json!(records.iter().map(|&r| RECORDS[r]).collect::<Vec<_>>());

@@ -7,12 +7,15 @@ mod fig2_2;
 mod fig2_4;
 mod fig2_9;
 mod fig3_10;
+mod fig3_8;
 mod fig3_11;
+mod fig4_10;
 mod fig4_13;
 mod fig4_15;
 mod fig4_16;
 mod fig4_19;
 mod fig4_19_runs;
+mod fig4_28;
 mod fig4_29;
 mod fig4_30;
 mod fig4_33;
@@ -44,13 +47,16 @@ pub fn all() -> Vec<Entry> {
         fig2_10::entries(),
         table3_1::entries(),
         table3_2::entries(),
+        fig3_8::entries(),
         fig3_10::entries(),
         fig3_11::entries(),
         eq4_10::entries(),
+        fig4_10::entries(),
         fig4_13::entries(),
         fig4_15::entries(),
         fig4_16::entries(),
         fig4_19::entries(),
+        fig4_28::entries(),
         fig4_29::entries(),
         fig4_30::entries(),
         fig4_33::entries(),

@@ -26,6 +26,8 @@ const SMC_ALPHA: f64 = 0.9;
 /// Table 2.3 columns (2), (3), (6), (7) as printed.
 const UNCONTROLLED_DRIFT: [f64; 8] = [4.77, 3.66, 3.17, 2.08, 2.41, 4.14, 3.46, 1.80];
 const UNCONTROLLED_ACC: [f64; 8] = [6.39, 4.88, 4.56, 4.79, 5.64, 7.35, 5.91, 8.02];
+/// Category names of the stories (floors) in the figure.
+const STORIES: [&str; 8] = ["1", "2", "3", "4", "5", "6", "7", "8"];
 /// The entry of this module.
 pub(super) fn entries() -> Vec<Entry> {
     vec![Entry {
@@ -308,7 +310,26 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "smc": "Q = I, alpha* = 0.9, u_max = 8500 kN, delta = 1e6",
         }),
         checks,
-        plot: Some(plot),
+        plot: Some(
+            Plot::figure("Table 2.3: 8-story shear building under El Centro Array #5 (230)")
+                .panel(
+                    Plot::bars("Uncontrolled: peak inter-story drift", "peak drift (cm)", &STORIES)
+                        .x_label("story")
+                        .group("seisfe", &unc.drift_cm)
+                        .printed_group("Table 2.3 column (2)", &UNCONTROLLED_DRIFT),
+                )
+                .panel(
+                    Plot::bars(
+                        "Uncontrolled: peak total acceleration",
+                        "peak total acceleration (m/s^2)",
+                        &STORIES,
+                    )
+                    .x_label("floor")
+                    .group("seisfe", &unc.acc)
+                    .printed_group("Table 2.3 column (6)", &UNCONTROLLED_ACC),
+                )
+                .panel(plot),
+        ),
         tables: serde_json::Value::Object(tables),
     })
 }

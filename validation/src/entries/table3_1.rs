@@ -148,6 +148,33 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         }
         tuning = json!({"procedure": "Newhall, bearing k = 5000 kN/m: minimise max(J*_L, J*_T) over the grid, peak force per actuator below 2500 kN", "lqr": grid(&t.lqr), "smc": grid(&t.smc)});
     }
+    let mut fig = Plot::figure(
+        "Table 3.1: substitute bridge under Newhall, ours (solid) beside the printed columns (pale)",
+    );
+    let names: Vec<&str> = COLUMNS.iter().map(|&c| CASES[c]).collect();
+    for (dir, dname) in DIRECTIONS.iter().enumerate() {
+        let ours_j: Vec<f64> = COLUMNS.iter().map(|&c| j(c, dir)).collect();
+        let ours_a: Vec<f64> = COLUMNS
+            .iter()
+            .map(|&c| s.histories[c].accel_peaks()[dir])
+            .collect();
+        let printed = |k: usize| -> Vec<f64> { (0..5).map(|col| TABLE_3_1[dir][col][k]).collect() };
+        fig = fig
+            .panel(
+                Plot::bars(&format!("{dname}: performance index J*"), "J*", &names)
+                    .group("seisfe", &ours_j)
+                    .printed_group("Table 3.1", &printed(4)),
+            )
+            .panel(
+                Plot::bars(
+                    &format!("{dname}: peak deck acceleration at the center"),
+                    "a_m (m/s^2)",
+                    &names,
+                )
+                .group("seisfe", &ours_a)
+                .printed_group("Table 3.1", &printed(3)),
+            );
+    }
     let mut plot = Plot::new(
         "Figure 3.7: transverse deck total acceleration at the bridge center",
         "time (s)",
@@ -170,7 +197,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     Ok(Outcome {
         inputs,
         checks,
-        plot: Some(plot),
+        plot: Some(fig.panel(plot)),
         tables: json!({"cases": rows, "pga": pgas, "tuning": tuning, "dissertation_columns": ["Uncontrolled", "Initial passive", "Optimal passive", "LQR", "SMC"],
             "dissertation_rows": "west end, pier top, east end du (m), a_m (m/s^2), J*"}),
     })

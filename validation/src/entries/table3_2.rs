@@ -36,12 +36,10 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let (inp, s, _) = newhall_study(opts.quick)?;
     let mut rows = Vec::new();
     let mut totals = [[0.0; 2]; 2]; // [design][c, k]
-    let mut plot = Plot::new(
-        "Table 3.2: identified damping C per bearing (kN s/m), our designs against the dissertation's",
-        "dissertation C (kN s/m)",
-        "our C (kN s/m)",
-    );
-    let mut pts = [Vec::new(), Vec::new()];
+    // per design: (ours C, printed C, ours K, printed K) per location and direction, the
+    // printed pier values the mean of the south and north piers
+    let mut bars: [Vec<[f64; 4]>; 2] = [Vec::new(), Vec::new()];
+    let mut categories = Vec::new();
     for (d, name) in ["LQR", "SMC"].iter().enumerate() {
         let Bearings::Linear(k, c) = &s.designs[d].bearings else {
             return Err(ValidationError::Other("design is not linear".into()));
@@ -64,8 +62,12 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
                     })
                     .map(|r| r.2)
                     .collect();
-                for p in &printed {
-                    pts[d].push((p[2 * d], cb));
+                let mean = |k: usize| {
+                    printed.iter().map(|p| p[k]).sum::<f64>() / printed.len().max(1) as f64
+                };
+                bars[d].push([cb, mean(2 * d), kb, mean(2 * d + 1)]);
+                if d == 0 {
+                    categories.push(format!("{lname} {}", &dname[..1]));
                 }
                 rows.push(json!({"design": name, "location": lname, "direction": dname,
                     "C_per_bearing_kNs_m": cb, "K_eff_per_bearing_kN_m": kb,
@@ -73,8 +75,19 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             }
         }
     }
-    for (d, name) in ["LQR", "SMC"].iter().enumerate() {
-        plot = plot.markers(&format!("from {name}"), pts[d].clone());
+    let cats: Vec<&str> = categories.iter().map(String::as_str).collect();
+    let mut plot = Plot::figure(
+        "Table 3.2: optimal passive designs per bearing (L longitudinal, T transverse), ours beside the printed (pier: mean of south and north)",
+    );
+    for (k, what, unit) in [(0, "damping C", "C (kN s/m)"), (2, "stiffness K", "K (kN/m)")] {
+        for (d, name) in ["LQR", "SMC"].iter().enumerate() {
+            let col = |j: usize| bars[d].iter().map(|r| r[j]).collect::<Vec<_>>();
+            plot = plot.panel(
+                Plot::bars(&format!("{what} from {name}"), unit, &cats)
+                    .group("seisfe", &col(k))
+                    .printed_group("Table 3.2", &col(k + 1)),
+            );
+        }
     }
     let mut checks = Vec::new();
     for (d, name) in ["LQR", "SMC"].iter().enumerate() {
