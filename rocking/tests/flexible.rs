@@ -4,7 +4,9 @@ use proptest::prelude::*;
 use seisfe_motions::pulses::TypeA;
 use seisfe_motions::G;
 use seisfe_rocking::flexible::physics::{potential_energy, rocking_accel, rocking_kinetic_energy};
-use seisfe_rocking::flexible::{impact, rock_flexible, FlexibleColumn, ImpactMechanism};
+use seisfe_rocking::flexible::{
+    impact, rock_flexible, rock_flexible_from, FlexibleColumn, ImpactLaw, ImpactMechanism,
+};
 use seisfe_rocking::ode::{integrate, EventSystem, OdeOptions};
 use seisfe_rocking::rigid::{rock, BlockState, RigidBlock};
 use seisfe_rocking::{RockingError, RockingOptions};
@@ -134,5 +136,66 @@ proptest! {
                 prop_assert_eq!(o.theta_dot, 0.0);
             }
         }
+    }
+}
+
+/// Time for a rigid body of point masses (deck `m` at `H`, footing inertia `I_bc` about the
+/// corner, footing centre at the base) to fall from rest at `θ0` to `θ = 0`: energy
+/// `I_o θ'² / 2 = V(θ0) - V(θ)`, midpoint rule in `s` with `θ = θ0 (1 - s²)`.
+fn rigid_fall_time(c: &FlexibleColumn, theta0: f64) -> f64 {
+    let io = c.m * (c.height * c.height + c.b * c.b) + c.i_bc;
+    let v = |th: f64| c.g * (c.m * (c.b * th.sin() + c.height * th.cos()) + c.m_b * c.b * th.sin());
+    let n = 4000;
+    (0..n)
+        .map(|k| {
+            let s = (k as f64 + 0.5) / n as f64;
+            let w = (2.0 * (v(theta0) - v(theta0 * (1.0 - s * s))) / io).sqrt();
+            2.0 * theta0 * s / w / n as f64
+        })
+        .sum()
+}
+
+#[test]
+fn free_rocking_from_a_tilt_follows_the_rigid_body_in_the_stiff_limit() {
+    let c = column(600.0, 0.0);
+    let theta0 = 0.3 * c.alpha();
+    let mut opts = RockingOptions::new(1.2);
+    opts.output_dt = 1e-3;
+    let r = rock_flexible_from(
+        &c,
+        ImpactLaw::Mechanism(ImpactMechanism::FullContact),
+        &TypeA::new(0.0, 1.0).unwrap(),
+        theta0,
+        &opts,
+    )
+    .unwrap();
+    let first = r.impacts.first().expect("an impact");
+    let t_fall = rigid_fall_time(&c, theta0);
+    assert!(
+        (first.t / t_fall - 1.0).abs() < 1e-3,
+        "{} vs {t_fall}",
+        first.t
+    );
+    // released from rest already rocking: the first sample is the tilt, no uplift before
+    // the first impact
+    assert!(r.uplifts.iter().all(|u| u.t >= first.t));
+    assert_eq!(r.y[0], [theta0, 0.0, 0.0, 0.0]);
+}
+
+#[test]
+fn free_rocking_rejects_a_tilt_past_the_slenderness() {
+    let c = column(12.0, 0.0);
+    for bad in [0.0, c.alpha(), -1.5 * c.alpha(), f64::NAN] {
+        let err = rock_flexible_from(
+            &c,
+            ImpactLaw::Mechanism(ImpactMechanism::FullContact),
+            &TypeA::new(0.0, 1.0).unwrap(),
+            bad,
+            &RockingOptions::new(1.0),
+        );
+        assert!(
+            matches!(err, Err(RockingError::BadParameter { name: "theta0", .. })),
+            "{bad}"
+        );
     }
 }

@@ -129,7 +129,11 @@ Status: <span class="status exact">exact</span> the dissertation's inputs, <span
         );
         match &r.result {
             Err(msg) => {
-                let _ = writeln!(s, " <span class=\"bad\">could not run: {}</span></p>", esc(msg));
+                let _ = writeln!(
+                    s,
+                    " <span class=\"bad\">could not run: {}</span></p>",
+                    esc(msg)
+                );
             }
             Ok(rep) => {
                 let bad: Vec<&Check> = rep.checks.iter().filter(|c| !c.pass).collect();
@@ -141,7 +145,11 @@ Status: <span class="status exact">exact</span> the dissertation's inputs, <span
                     rep.seconds
                 );
                 if !bad.is_empty() {
-                    let _ = writeln!(s, "<p class=\"bad\">Failing checks:</p>{}", check_rows(&bad));
+                    let _ = writeln!(
+                        s,
+                        "<p class=\"bad\">Failing checks:</p>{}",
+                        check_rows(&bad)
+                    );
                 }
                 if out.join(format!("{}.png", e.id)).exists() {
                     let _ = writeln!(

@@ -179,13 +179,21 @@ impl Plot {
 
     /// Adds a group of bars, one value per category (NaN: no bar).
     pub fn group(self, label: &str, values: &[f64]) -> Self {
-        let pts = values.iter().enumerate().map(|(i, &v)| (i as f64, v)).collect();
+        let pts = values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| (i as f64, v))
+            .collect();
         self.push(label, pts, false, false)
     }
 
     /// Adds the dissertation's printed values of a table as a group of bars.
     pub fn printed_group(self, label: &str, values: &[f64]) -> Self {
-        let pts = values.iter().enumerate().map(|(i, &v)| (i as f64, v)).collect();
+        let pts = values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| (i as f64, v))
+            .collect();
         self.push(label, pts, false, true)
     }
 

@@ -569,8 +569,7 @@ impl RigidPier {
     /// Angular velocity after / before an impact: angular momentum about the new corner,
     /// `(m (h² - b²) - m_b b²) / I_o`.
     pub fn restitution(&self) -> f64 {
-        (self.m * (self.h * self.h - self.b * self.b) - self.m_b * self.b * self.b)
-            / self.inertia()
+        (self.m * (self.h * self.h - self.b * self.b) - self.m_b * self.b * self.b) / self.inertia()
     }
 
     /// Time to fall from rest at `θ0 > 0` to `θ = 0`: `∫ dθ / θ'` with

@@ -61,7 +61,11 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     }
     let mut plot = Plot::figure("Figure 3.10: J* against the bearing stiffness");
     for (dir, dname) in DIRECTIONS.iter().enumerate() {
-        let mut panel = Plot::new(dname, "bearing elastic stiffness (kN/m)", "performance index J*");
+        let mut panel = Plot::new(
+            dname,
+            "bearing elastic stiffness (kN/m)",
+            "performance index J*",
+        );
         for (c, name) in CASES.iter().enumerate() {
             panel = panel.line(name, lines[dir * CASES.len() + c].clone());
         }

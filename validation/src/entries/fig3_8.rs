@@ -35,7 +35,11 @@ const TRANSVERSE: usize = 1;
 const BEARING_NO: [usize; 3] = [1, 5, 9];
 
 fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
-    let (duration, substeps) = if opts.quick { (Some(12.0), 1) } else { (None, 2) };
+    let (duration, substeps) = if opts.quick {
+        (Some(12.0), 1)
+    } else {
+        (None, 2)
+    };
     let inp = input(0, duration)?;
     let k = BEARING.0;
     let cases: [(&str, Case); 3] = [
@@ -49,10 +53,9 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         .collect::<Result<_, ValidationError>>()?;
     let fy = BEARING.0 * BEARING.1;
     let mut checks = Vec::new();
-    let mut fig = Plot::figure(
-        "Fig. 3.8: base isolator force-displacement loops, transverse, under Newhall",
-    )
-    .columns(3);
+    let mut fig =
+        Plot::figure("Fig. 3.8: base isolator force-displacement loops, transverse, under Newhall")
+            .columns(3);
     let mut table = Vec::new();
     for (l, loc) in LOCATIONS.iter().enumerate() {
         let mut panel = Plot::new(
@@ -91,7 +94,9 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         }
         for (c, name) in [(1, "LQR"), (2, "SMC")] {
             checks.push(Check::at_most(
-                format!("{loc}: {name} transverse bearing displacement below the uncontrolled (text)"),
+                format!(
+                    "{loc}: {name} transverse bearing displacement below the uncontrolled (text)"
+                ),
                 peaks[c],
                 peaks[0],
                 "m",

@@ -93,13 +93,12 @@ fn run(_: &RunOptions) -> Result<Outcome, ValidationError> {
     ));
     // (b) the column's sway in full contact after rocking has died out
     let rest = b.impacts.last().map_or(0.0, |i| i.t);
-    let sway: Vec<(f64, f64)> = b
-        .t
-        .iter()
-        .zip(&b.y)
-        .filter(|(&t, y)| t > rest + 0.05 && y[0] == 0.0)
-        .map(|(&t, y)| (t, y[2]))
-        .collect();
+    let sway: Vec<(f64, f64)> =
+        b.t.iter()
+            .zip(&b.y)
+            .filter(|(&t, y)| t > rest + 0.05 && y[0] == 0.0)
+            .map(|(&t, y)| (t, y[2]))
+            .collect();
     let crossings: Vec<f64> = sway
         .windows(2)
         .filter(|w| w[0].1 < 0.0 && w[1].1 >= 0.0)
@@ -120,7 +119,12 @@ fn run(_: &RunOptions) -> Result<Outcome, ValidationError> {
     let closed_pts: Vec<(f64, f64)> = exact
         .iter()
         .enumerate()
-        .map(|(k, &(t, p))| (t + closed.fall_time(p), if k % 2 == 0 { -p } else { p } / alpha))
+        .map(|(k, &(t, p))| {
+            (
+                t + closed.fall_time(p),
+                if k % 2 == 0 { -p } else { p } / alpha,
+            )
+        })
         .collect();
     let plot = Plot::figure("Fig. 4.10: Chen 2017 pier in free vibration from 0.15 alpha (analytical model, full contact)")
         .panel(

@@ -68,14 +68,20 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     for (k, &(te, pe)) in exact.iter().enumerate() {
         let (ta, pa) = an_imp.get(k).copied().unwrap_or((f64::NAN, f64::NAN));
         checks.push(Check::rel(
-            format!("analytical: impact {} time vs the rigid pier in closed form", k + 1),
+            format!(
+                "analytical: impact {} time vs the rigid pier in closed form",
+                k + 1
+            ),
             ta,
             te,
             0.02,
             "s",
         ));
         checks.push(Check::rel(
-            format!("analytical: uplift peak after impact {} vs closed form", k + 1),
+            format!(
+                "analytical: uplift peak after impact {} vs closed form",
+                k + 1
+            ),
             uplift_mm(pa),
             uplift_mm(pe),
             0.03,
@@ -125,7 +131,10 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             _ => pier.b * theta0.sin(),
         };
         m.tilt(theta0, lift)?;
-        let h = m.run(Box::new(LinearSeries(0.0)), &TransientOptions::new(dt, t_end))?;
+        let h = m.run(
+            Box::new(LinearSeries(0.0)),
+            &TransientOptions::new(dt, t_end),
+        )?;
         let imp = impacts_of(&h.t, &h.theta, 0.01);
         let half = half_cycles(&imp);
         // the period of free rocking grows with the amplitude: the first half-cycle (the
@@ -139,7 +148,9 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             "s",
         ));
         for k in 1..CYCLES {
-            let own = imp.get(k - 1).map_or(f64::NAN, |i| 2.0 * closed.fall_time(i.1));
+            let own = imp
+                .get(k - 1)
+                .map_or(f64::NAN, |i| 2.0 * closed.fall_time(i.1));
             checks.push(Check::rel(
                 format!(
                     "{name}: duration of half-cycle {} (impact {k} to {}) vs the closed form at its own amplitude",
@@ -166,13 +177,12 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
                 "mm",
             ));
         }
-        let late: Vec<f64> = h
-            .t
-            .iter()
-            .zip(&h.theta)
-            .filter(|(&t, _)| t >= LATE)
-            .map(|(&t, &th)| (uplift_mm(th) - an_at(t)).powi(2))
-            .collect();
+        let late: Vec<f64> =
+            h.t.iter()
+                .zip(&h.theta)
+                .filter(|(&t, _)| t >= LATE)
+                .map(|(&t, &th)| (uplift_mm(th) - an_at(t)).powi(2))
+                .collect();
         let rms = (late.iter().sum::<f64>() / late.len().max(1) as f64).sqrt();
         late_rms.push(rms);
         let every = ((0.005 / dt).round() as usize).max(1);

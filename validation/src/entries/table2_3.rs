@@ -313,10 +313,14 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
         plot: Some(
             Plot::figure("Table 2.3: 8-story shear building under El Centro Array #5 (230)")
                 .panel(
-                    Plot::bars("Uncontrolled: peak inter-story drift", "peak drift (cm)", &STORIES)
-                        .x_label("story")
-                        .group("seisfe", &unc.drift_cm)
-                        .printed_group("Table 2.3 column (2)", &UNCONTROLLED_DRIFT),
+                    Plot::bars(
+                        "Uncontrolled: peak inter-story drift",
+                        "peak drift (cm)",
+                        &STORIES,
+                    )
+                    .x_label("story")
+                    .group("seisfe", &unc.drift_cm)
+                    .printed_group("Table 2.3 column (2)", &UNCONTROLLED_DRIFT),
                 )
                 .panel(
                     Plot::bars(

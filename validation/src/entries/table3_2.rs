@@ -36,8 +36,8 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let (inp, s, _) = newhall_study(opts.quick)?;
     let mut rows = Vec::new();
     let mut totals = [[0.0; 2]; 2]; // [design][c, k]
-    // per design: (ours C, printed C, ours K, printed K) per location and direction, the
-    // printed pier values the mean of the south and north piers
+                                    // per design: (ours C, printed C, ours K, printed K) per location and direction, the
+                                    // printed pier values the mean of the south and north piers
     let mut bars: [Vec<[f64; 4]>; 2] = [Vec::new(), Vec::new()];
     let mut categories = Vec::new();
     for (d, name) in ["LQR", "SMC"].iter().enumerate() {
@@ -79,7 +79,10 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     let mut plot = Plot::figure(
         "Table 3.2: optimal passive designs per bearing (L longitudinal, T transverse), ours beside the printed (pier: mean of south and north)",
     );
-    for (k, what, unit) in [(0, "damping C", "C (kN s/m)"), (2, "stiffness K", "K (kN/m)")] {
+    for (k, what, unit) in [
+        (0, "damping C", "C (kN s/m)"),
+        (2, "stiffness K", "K (kN/m)"),
+    ] {
         for (d, name) in ["LQR", "SMC"].iter().enumerate() {
             let col = |j: usize| bars[d].iter().map(|r| r[j]).collect::<Vec<_>>();
             plot = plot.panel(

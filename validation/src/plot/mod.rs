@@ -192,10 +192,22 @@ pub fn to_svg(plot: &Plot) -> Result<String, String> {
     };
     let row_of = |r: usize| &panels[r * cols..((r + 1) * cols).min(n)];
     let caps: Vec<u32> = (0..rows)
-        .map(|r| row_of(r).iter().map(|p| caption_height(p)).max().unwrap_or(0))
+        .map(|r| {
+            row_of(r)
+                .iter()
+                .map(|p| caption_height(p))
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     let legs: Vec<u32> = (0..rows)
-        .map(|r| row_of(r).iter().map(|p| legend_height(p)).max().unwrap_or(0))
+        .map(|r| {
+            row_of(r)
+                .iter()
+                .map(|p| legend_height(p))
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     let row_h: Vec<u32> = (0..rows).map(|r| caps[r] + CHART_H + legs[r]).collect();
     let height = title_h + row_h.iter().sum::<u32>();
@@ -218,10 +230,9 @@ pub fn to_svg(plot: &Plot) -> Result<String, String> {
             for (i, p) in panels.iter().enumerate() {
                 let (r, c) = (i / cols, i % cols);
                 let y0 = title_h + row_h[..r].iter().sum::<u32>();
-                let area = root.clone().shrink(
-                    (c as u32 * PANEL_W, y0),
-                    (PANEL_W, row_h[r]),
-                );
+                let area = root
+                    .clone()
+                    .shrink((c as u32 * PANEL_W, y0), (PANEL_W, row_h[r]));
                 draw_panel(&area, p, caps[r], legs[r])?;
             }
             root.present()
@@ -411,7 +422,11 @@ fn draw_panel<DB: DrawingBackend>(
             }
         } else if s.printed {
             chart.draw_series(s.points.iter().filter(finite).map(|&q| {
-                EmptyElement::at(q) + Rectangle::new([(-ipx(4), -ipx(4)), (ipx(4), ipx(4))], c.stroke_width(px(2)))
+                EmptyElement::at(q)
+                    + Rectangle::new(
+                        [(-ipx(4), -ipx(4)), (ipx(4), ipx(4))],
+                        c.stroke_width(px(2)),
+                    )
             }))?;
         } else if s.markers {
             chart.draw_series(
@@ -422,10 +437,15 @@ fn draw_panel<DB: DrawingBackend>(
             )?;
         } else {
             // a line, broken where a point is not finite
-            let width = if s.points.len() > 1500 { px(1) } else { px(3) / 2 };
+            let width = if s.points.len() > 1500 {
+                px(1)
+            } else {
+                px(3) / 2
+            };
             for seg in s.points.split(|q| !(q.0.is_finite() && q.1.is_finite())) {
                 if seg.len() > 1 {
-                    chart.draw_series(LineSeries::new(seg.iter().copied(), c.stroke_width(width)))?;
+                    chart
+                        .draw_series(LineSeries::new(seg.iter().copied(), c.stroke_width(width)))?;
                 }
             }
         }
@@ -451,7 +471,10 @@ fn draw_legend<DB: DrawingBackend>(
                 } else {
                     c.filled()
                 };
-                area.draw(&Rectangle::new([(x + ipx(3), y + ipx(2)), (x + ipx(19), y + ipx(13))], fill))?;
+                area.draw(&Rectangle::new(
+                    [(x + ipx(3), y + ipx(2)), (x + ipx(19), y + ipx(13))],
+                    fill,
+                ))?;
                 if s.printed {
                     area.draw(&Rectangle::new(
                         [(x + ipx(3), y + ipx(2)), (x + ipx(19), y + ipx(13))],
@@ -460,7 +483,10 @@ fn draw_legend<DB: DrawingBackend>(
                 }
             } else if s.printed {
                 area.draw(&Rectangle::new(
-                    [(mid.0 - ipx(4), mid.1 - ipx(4)), (mid.0 + ipx(4), mid.1 + ipx(4))],
+                    [
+                        (mid.0 - ipx(4), mid.1 - ipx(4)),
+                        (mid.0 + ipx(4), mid.1 + ipx(4)),
+                    ],
                     c.stroke_width(px(2)),
                 ))?;
             } else if s.markers {

@@ -36,6 +36,12 @@ pub fn png(svg: &str) -> Result<Vec<u8>, String> {
         .ok_or("figure of zero size")?;
     let mut pixmap =
         Pixmap::new(size.width(), size.height()).ok_or("figure too large for a PNG")?;
-    resvg::render(&tree, Transform::from_scale(SCALE, SCALE), &mut pixmap.as_mut());
-    pixmap.encode_png().map_err(|e| format!("PNG encoding: {e}"))
+    resvg::render(
+        &tree,
+        Transform::from_scale(SCALE, SCALE),
+        &mut pixmap.as_mut(),
+    );
+    pixmap
+        .encode_png()
+        .map_err(|e| format!("PNG encoding: {e}"))
 }

@@ -106,9 +106,19 @@ mod tests {
 
     #[test]
     fn ticks_cover_the_range_with_about_the_target_count() {
-        for (lo, hi) in [(0.0, 1.0), (-3.3, 17.9), (1e-5, 9e-5), (-1e6, 4e6), (0.3, 0.31)] {
+        for (lo, hi) in [
+            (0.0, 1.0),
+            (-3.3, 17.9),
+            (1e-5, 9e-5),
+            (-1e6, 4e6),
+            (0.3, 0.31),
+        ] {
             let t = ticks(lo, hi, 6);
-            assert!((3..=9).contains(&t.values.len()), "{lo} {hi}: {:?}", t.values);
+            assert!(
+                (3..=9).contains(&t.values.len()),
+                "{lo} {hi}: {:?}",
+                t.values
+            );
             assert!(t.values.iter().all(|v| *v >= lo - 1e-9 && *v <= hi + 1e-9));
         }
     }

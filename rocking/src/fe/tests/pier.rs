@@ -157,3 +157,50 @@ fn drb_free_rocking_follows_the_vertical_energy_lost_impact_law() {
         assert!(fe[k] - full[k] > 0.05 * alpha, "{k}: {fe:?} vs {full:?}");
     }
 }
+
+/// `ColumnModel::tilt` turns the DRB rigidly about its base and lifts it by `b sin θ`
+/// (one edge stays down); released, it falls to its first impact in the time of the rigid
+/// body of point masses (energy quadrature, `I_o = m (H² + b²) + m_b b²`), within 2 %.
+#[test]
+fn a_tilted_drb_falls_to_its_first_impact_in_the_rigid_body_time() {
+    let pier = RockingPier {
+        freq: 20.5,
+        ..RockingPier::chen2017()
+    };
+    let theta0 = 0.05;
+    let mut m = pier.build(PierModel::Drb).unwrap();
+    let (v0, u0) = (
+        m.domain.node_disp(m.base, 1).unwrap(),
+        m.domain.node_disp(m.top, 0).unwrap(),
+    );
+    m.tilt(theta0, pier.b * theta0.sin()).unwrap();
+    let d = &m.domain;
+    assert!((d.node_disp(m.base, 1).unwrap() - v0 - pier.b * theta0.sin()).abs() < 1e-15);
+    assert!((d.node_disp(m.top, 0).unwrap() - u0 - pier.height * theta0.sin()).abs() < 1e-12);
+    assert_eq!(d.node_disp(m.base, 2).unwrap(), -theta0);
+    let h = m
+        .run(
+            Box::new(seisfe_kernel::LinearSeries(0.0)),
+            &TransientOptions::new(5e-4, 0.6),
+        )
+        .unwrap();
+    let k = h.theta.iter().position(|&x| x <= 0.0).expect("an impact");
+    let io = pier.m * (pier.height.powi(2) + pier.b.powi(2)) + pier.m_b * pier.b.powi(2);
+    let v = |th: f64| {
+        G * (pier.m * (pier.b * th.sin() + pier.height * th.cos()) + pier.m_b * pier.b * th.sin())
+    };
+    let n = 4000;
+    let t_fall: f64 = (0..n)
+        .map(|j| {
+            let s = (j as f64 + 0.5) / n as f64;
+            2.0 * theta0 * s
+                / (2.0 * (v(theta0) - v(theta0 * (1.0 - s * s))) / io).sqrt()
+                / n as f64
+        })
+        .sum();
+    assert!(
+        (h.t[k] / t_fall - 1.0).abs() < 0.02,
+        "{} vs {t_fall}",
+        h.t[k]
+    );
+}
