@@ -57,6 +57,13 @@ fn check_rows(checks: &[&Check]) -> String {
     s
 }
 
+/// Width of a PNG file (its IHDR chunk), if it is one.
+fn png_width(path: &Path) -> Option<u32> {
+    let bytes = std::fs::read(path).ok()?;
+    let w = bytes.get(16..20)?;
+    (bytes.get(1..4)? == b"PNG").then(|| u32::from_be_bytes([w[0], w[1], w[2], w[3]]))
+}
+
 /// Writes `out/index.html` for the entries run (`seconds`: the run's wall time).
 pub fn write_index(out: &Path, ran: &[Ran], quick: bool, seconds: f64) -> std::io::Result<()> {
     let mut s = String::new();
@@ -87,12 +94,14 @@ section img {{ max-width: 100%; border: 1px solid #ddd; }}
 .checks td:nth-child(3), .checks td:nth-child(4), .checks td:nth-child(5) {{ font-family: monospace; text-align: right; }}
 </style></head><body>
 <h1>seisfe: the dissertation's figures and tables</h1>
-<p>{} entries{}: <span class="good">{passed} pass every check</span>, <span class="bad">{failed} fail some</span>, {errors} could not run. Wall time {:.0} s.
+<p>{} entries{}: <span class="good">{passed} pass every check</span>, <span class="{}">{failed} fail some</span>, <span class="{}">{errors} could not run</span>. Wall time {:.0} s.
 Status: <span class="status exact">exact</span> the dissertation's inputs, <span class="status substitute">substitute</span> its method on inputs we chose (said in the entry's JSON), <span class="status missing">missing</span> data we lack.</p>
 <table class="summary"><tr><th>id</th><th>title</th><th>status</th><th>checks passed</th><th>failed</th><th>time (s)</th></tr>
 "#,
         ran.len(),
         if quick { " (quick forms)" } else { "" },
+        if failed > 0 { "bad" } else { "good" },
+        if errors > 0 { "bad" } else { "good" },
         seconds
     );
     for r in ran {
@@ -151,10 +160,12 @@ Status: <span class="status exact">exact</span> the dissertation's inputs, <span
                         check_rows(&bad)
                     );
                 }
-                if out.join(format!("{}.png", e.id)).exists() {
+                if let Some(w) = png_width(&out.join(format!("{}.png", e.id))) {
+                    // shown at the figure's display size (the PNG has S pixels per pixel)
                     let _ = writeln!(
                         s,
-                        "<p><a href=\"{id}.svg\"><img src=\"{id}.png\" alt=\"figure of {id}\" loading=\"lazy\"></a></p>"
+                        "<p><a href=\"{id}.svg\"><img src=\"{id}.png\" width=\"{}\" alt=\"figure of {id}\" loading=\"lazy\"></a></p>",
+                        w / crate::plot::S
                     );
                 }
                 let all: Vec<&Check> = rep.checks.iter().collect();

@@ -21,7 +21,7 @@ use ticks::{label, padded, ticks, Ticks};
 
 /// Drawing units per display pixel: plotters draws on an integer grid, so the figure is
 /// drawn at twice its display size (the SVG's `viewBox`) and lines do not show the grid.
-const S: u32 = 2;
+pub const S: u32 = 2;
 /// Width of a panel (display px).
 const PANEL_W: u32 = 600 * S;
 /// Height of a panel's chart, axes included.
