@@ -7,12 +7,13 @@
 //! models start from the tilted, undeformed body at rest (`ColumnModel::tilt`).
 //!
 //! Checks: the analytical model against the rigid pier in closed form (impact times within
-//! 2 %, peaks within 3 %); each FE model's periods: the first half-cycle (release to impact
-//! 1) within 5 % of the analytical model's, the next two within 5 % of the closed form at the
-//! model's own amplitude (the period of free rocking grows with the amplitude); its decay, the
-//! uplift peak after each of the first three impacts, within the text's 5 mm of the
-//! analytical model's; and the text's finding (1) that DRB and augmented DRB follow the
-//! analytical model better than the SM after 1.5 s (RMS uplift difference from 1.5 s on).
+//! 2 %, peaks within 3 %); each FE model's periods: the first half-cycle, from the release
+//! to the first impact, within 5 % of the analytical model's, the next two within 5 % of the
+//! closed form at the model's own amplitude (the period of free rocking grows with the
+//! amplitude); its decay, the uplift peak after each of the first three impacts, within the
+//! text's 5 mm of the analytical model's; and the text's finding (1) that DRB and augmented
+//! DRB follow the analytical model better than the SM after 1.5 s (RMS uplift difference
+//! from 1.5 s on).
 //!
 //! Found: the periods agree, the decay does not. The analytical model loses at each impact
 //! what angular momentum about the new corner allows (`r = 0.871`, kinetic energy ratio
@@ -147,7 +148,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             0.05,
             "s",
         ));
-        for k in 1..CYCLES {
+        for (k, &dur) in half.iter().enumerate().skip(1) {
             let own = imp
                 .get(k - 1)
                 .map_or(f64::NAN, |i| 2.0 * closed.fall_time(i.1));
@@ -157,7 +158,7 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
                     k + 1,
                     k + 1
                 ),
-                half[k],
+                dur,
                 own,
                 0.05,
                 "s",
