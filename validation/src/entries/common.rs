@@ -413,7 +413,6 @@ pub(super) fn inputs(t_end: f64, quick: bool) -> serde_json::Value {
     })
 }
 
-<<<<<<< HEAD
 // --- the 9-story wall-frame building of Section 5.4 (fig5.20-fig5.29, table5.6) ----------
 
 /// The fixed-base and the rocking building under one motion.
@@ -521,7 +520,8 @@ pub(super) fn wall_frame_inputs() -> serde_json::Value {
         "analysis": "Newmark average acceleration, Newton, NormDispIncr 1e-6 in (fallbacks KrylovNewton, NewtonLineSearch, 4 halvings)",
         "outputs": "exterior column = the far column line (x = 1200 in), interior = the middle line (x = 600 in); drift of the rocking model = story drift ratio minus the rocking rotation theta (Fig. 5.27); column base shear = sum over the five first-story columns; wall base moment and curvature at the first integration point of the first wall element",
     })
-=======
+}
+
 // --- the rigid Chen pier in free rocking, in closed form (fig4.10, fig4.28) ---------------
 
 /// A rigid pier of point masses: the deck `m` at height `h` over the footing centre, the
@@ -672,5 +672,4 @@ pub(super) fn impacts_of(t: &[f64], theta: &[f64], min_gap: f64) -> Vec<(f64, f6
         zero_at = None;
     }
     out
->>>>>>> 2ab32c6 (validation: figures drawn by plotters (panels, grouped bars with the printed values, nice ticks, legends below), PNG beside every SVG (resvg, embedded DejaVu Sans), index.html report; entries fig4.10, fig4.28, fig3.8; rocking: free rocking from an initial tilt (rock_flexible_from, ColumnModel::tilt))
 }
