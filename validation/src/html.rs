@@ -65,7 +65,7 @@ fn png_width(path: &Path) -> Option<u32> {
 }
 
 /// Writes `out/index.html` for the entries run (`seconds`: the run's wall time).
-pub fn write_index(out: &Path, ran: &[Ran], quick: bool, seconds: f64) -> std::io::Result<()> {
+pub fn write_index(out: &Path, ran: &[Ran<'_>], quick: bool, seconds: f64) -> std::io::Result<()> {
     let mut s = String::new();
     let (mut passed, mut failed, mut errors) = (0, 0, 0);
     for r in ran {

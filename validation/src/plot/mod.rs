@@ -214,7 +214,7 @@ pub fn to_svg(plot: &Plot) -> Result<String, String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        let draw = || -> DrawResult<(), SVGBackend> {
+        let draw = || -> DrawResult<(), SVGBackend<'_>> {
             root.fill(&WHITE)?;
             for (k, line) in suptitle.iter().enumerate() {
                 root.draw(&Text::new(
