@@ -222,14 +222,19 @@ fn solver(s: &mut Session, words: &[String]) -> Result<Box<dyn LinearSolver>, Cl
     let mut a = Args::new("system", words.to_vec());
     let name = a.word("type")?;
     let (label, solver): (&str, Box<dyn LinearSolver>) = match name.as_str() {
-        "FullGeneral" => ("DenseLu", Box::new(SymmetryAware::new(Storage::Dense))),
+        "FullGeneral" => (
+            "dense LU (L D L^T when every element's tangent is symmetric)",
+            Box::new(SymmetryAware::new(Storage::Dense)),
+        ),
         "BandSPD" | "ProfileSPD" | "SparseSPD" | "SparseSYM" => {
             ("SparseCholesky", Box::new(SparseCholesky::new()))
         }
         "BandGeneral" | "SparseGeneral" | "SparseGEN" | "UmfPack" | "Umfpack" | "SuperLU"
-        | "Mumps" | "PFEM" | "Diagonal" | "MPIDiagonal" => {
-            ("SparseLu", Box::new(SymmetryAware::new(Storage::BySize)))
-        }
+        | "Mumps" | "PFEM" | "Diagonal" | "MPIDiagonal" => (
+            "LU, dense below 200 equations and sparse from there (L D L^T when every \
+                 element's tangent is symmetric)",
+            Box::new(SymmetryAware::new(Storage::BySize)),
+        ),
         "FullSPD" => ("DenseCholesky", Box::new(DenseCholesky::new())),
         other => {
             return Err(CliError::input(

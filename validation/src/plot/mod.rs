@@ -1,7 +1,7 @@
 //! The figures of the entries: each [`Plot`] drawn by plotters as SVG, in panels as the
 //! dissertation's figures (a grid, up to two columns unless [`Plot::columns`] says), line
 //! plots or grouped bars, the dissertation's printed values in the colour of the computed
-//! series they go with, nice ticks ([`ticks`]), titles wrapped and legends laid out below
+//! series they go with, nice ticks ([`ticks()`]), titles wrapped and legends laid out below
 //! each panel (never over the data, never clipped); and the same SVG as PNG ([`png`]).
 //! Text is measured with DejaVu Sans (embedded by the `dejavu` crate), the font the PNG is
 //! rendered with.

@@ -21,7 +21,7 @@ fn fonts() -> Arc<fontdb::Database> {
     .clone()
 }
 
-/// Renders SVG text to PNG bytes at [`SCALE`] pixels per display pixel.
+/// Renders SVG text to PNG bytes at `SCALE` pixels per display pixel.
 pub fn png(svg: &str) -> Result<Vec<u8>, String> {
     let opts = Options {
         fontdb: fonts(),
