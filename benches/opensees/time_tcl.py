@@ -8,7 +8,7 @@ of each file.
         [--runs N] [--skip-opensees]
 
 NAME=VALUE pairs go to the environment (frame3d.tcl reads NX NY NZ STEPS SYSTEM,
-shear8_loop.tcl reads LOOP). The best of N runs is reported for each code.
+examples/opensees/shear8.tcl reads LOOP). The best of N runs is reported for each code.
 """
 import argparse
 import os

@@ -71,9 +71,26 @@ algorithm Newton
 integrator Newmark 0.5 0.25
 analysis Transient
 
-set ok [analyze $npts $dt]
-if {$ok != 0} {
-    puts stderr "analysis failed at t = [getTime]"
-    exit 1
+# LOOP=1 in the environment: one `analyze 1` per step with the usual fallback, the way most
+# OpenSees scripts step (benches/opensees/time_tcl.py times both forms); otherwise one call
+if {[info exists ::env(LOOP)] && $::env(LOOP) == 1} {
+    for {set i 0} {$i < $npts} {incr i} {
+        set ok [analyze 1 $dt]
+        if {$ok != 0} {
+            algorithm ModifiedNewton -initial
+            set ok [analyze 1 $dt]
+            algorithm Newton
+        }
+        if {$ok != 0} {
+            puts stderr "analysis failed at t = [getTime]"
+            exit 1
+        }
+    }
+} else {
+    set ok [analyze $npts $dt]
+    if {$ok != 0} {
+        puts stderr "analysis failed at t = [getTime]"
+        exit 1
+    }
 }
 puts "done: t = [getTime] s, roof displacement [nodeDisp 8 1] m"
