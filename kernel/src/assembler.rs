@@ -177,12 +177,13 @@ impl Assembler {
                 }
             }
         }
-        let work = domain
+        let work: Vec<ElementWork> = domain
             .elements
             .iter()
             .zip(&element_dofs)
             .map(|(e, ed)| Self::element_work(e.as_ref(), ed, &dofs, &pattern))
             .collect();
+        let constant_tangent = work.iter().all(|w| w.constant);
         Ok(Self {
             pattern,
             work,
@@ -197,7 +198,7 @@ impl Assembler {
             product_out: vec![0.0; ndofs],
             prescribed: std::array::from_fn(|_| vec![0.0; domain.sps.len()]),
             state_cost: domain.elements.iter().map(|e| e.state_cost()).sum(),
-            constant_tangent: domain.elements.iter().all(|e| e.constant_tangent()),
+            constant_tangent,
             symmetric_tangent: domain.elements.iter().all(|e| e.symmetric_tangent()),
             parallel_threshold: 64,
             version: domain.version(),
@@ -628,23 +629,21 @@ fn add_mat_vec(m: &Mat<f64>, x: &[f64], s: f64, y: &mut [f64]) {
     if s == 0.0 {
         return;
     }
-    const STACK: usize = 24;
-    let n = y.len();
-    let mut heap = Vec::new();
-    let mut stack = [0.0; STACK];
-    let acc = if n <= STACK {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, 0.0);
-        &mut heap[..]
-    };
-    for (j, &xj) in x.iter().enumerate() {
-        for (a, &mij) in acc.iter_mut().zip(m.col_as_slice(j)) {
-            *a += mij * xj;
+    // rows in blocks of BLOCK accumulators on the stack: no allocation for any size
+    const BLOCK: usize = 24;
+    let mut acc = [0.0; BLOCK];
+    for (b, y_block) in y.chunks_mut(BLOCK).enumerate() {
+        let (r0, acc) = (b * BLOCK, &mut acc[..y_block.len()]);
+        acc.fill(0.0);
+        for (j, &xj) in x.iter().enumerate() {
+            let col = &m.col_as_slice(j)[r0..r0 + acc.len()];
+            for (a, &mij) in acc.iter_mut().zip(col) {
+                *a += mij * xj;
+            }
         }
-    }
-    for (yi, a) in y.iter_mut().zip(acc.iter()) {
-        *yi += s * a;
+        for (yi, a) in y_block.iter_mut().zip(acc.iter()) {
+            *yi += s * a;
+        }
     }
 }
 

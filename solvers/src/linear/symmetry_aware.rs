@@ -64,8 +64,22 @@ impl SymmetryAware {
         self.active == Active::Symmetric
     }
 
+    /// LU with the storage chosen at `analyze`, its symbolic analysis done on `pattern`.
+    fn lu(&self, pattern: &SparsityPattern) -> Result<Box<dyn LinearSolver>, SolveError> {
+        let mut lu: Box<dyn LinearSolver> = if self.dense {
+            Box::new(DenseLu::new())
+        } else {
+            Box::new(SparseLu::new())
+        };
+        lu.analyze(pattern)?;
+        Ok(lu)
+    }
+
     fn factor_general(&mut self, values: &[f64]) -> Result<(), SolveError> {
-        self.factor_general_analysis()?;
+        // a symmetric model meets LU only after a zero pivot: analyse its pattern now
+        if let Some(pattern) = self.pending.take() {
+            self.general = Some(self.lu(&pattern)?);
+        }
         let lu = self.general.as_mut().ok_or_else(not_analyzed)?;
         lu.factor(values)?;
         self.active = Active::General;
@@ -110,7 +124,7 @@ impl LinearSolver for SymmetryAware {
         };
         self.general = None;
         self.symmetric = None;
-        self.pending = Some(pattern.clone());
+        self.pending = None;
         if self.use_symmetric {
             let n = pattern.n;
             let mut ldlt: Box<dyn LinearSolver> = if self.dense {
@@ -126,9 +140,9 @@ impl LinearSolver for SymmetryAware {
             };
             ldlt.analyze(pattern)?;
             self.symmetric = Some(ldlt);
+            self.pending = Some(pattern.clone());
         } else {
-            // the LU analysis reports a bad pattern now, not at the first factorization
-            self.factor_general_analysis()?;
+            self.general = Some(self.lu(pattern)?);
         }
         Ok(())
     }
@@ -163,21 +177,6 @@ impl LinearSolver for SymmetryAware {
                 self.name()
             ))),
         }
-    }
-}
-
-impl SymmetryAware {
-    fn factor_general_analysis(&mut self) -> Result<(), SolveError> {
-        if let Some(pattern) = self.pending.take() {
-            let mut lu: Box<dyn LinearSolver> = if self.dense {
-                Box::new(DenseLu::new())
-            } else {
-                Box::new(SparseLu::new())
-            };
-            lu.analyze(&pattern)?;
-            self.general = Some(lu);
-        }
-        Ok(())
     }
 }
 
