@@ -293,3 +293,48 @@ fn nan_restoring_force_and_bad_maps_are_typed_errors() {
     );
     assert!(matches!(r, Err(SubstructureError::Invalid { .. })));
 }
+
+/// The FE substructure's tangent (`d r / d d`) and damping tangent (`d r / d v`) at a trial
+/// state against central differences of its restoring force.
+#[test]
+fn fe_substructure_tangents_equal_finite_differences_of_the_force() {
+    let mut d = Domain::new(1, 1).unwrap();
+    for n in 0..3 {
+        d.add_node(NodeTag(n), &[0.0]).unwrap();
+    }
+    d.fix(NodeTag(0), &[true]).unwrap();
+    d.add_element(EleTag(1), Box::new(Spring::new(0, 1, 40.0, 25.0, 3.0)))
+        .unwrap();
+    d.add_element(EleTag(2), Box::new(Spring::new(1, 2, 90.0, -10.0, 0.5)))
+        .unwrap();
+    let mut s = FeSubstructure::new("pair", d, &[(NodeTag(1), 0), (NodeTag(2), 0)]).unwrap();
+    let (u, v) = ([0.3, -0.2], [1.5, 0.7]);
+    s.set_trial(&u, &v, 0.01, 0.0).unwrap();
+    let (mut k, mut c) = (vec![0.0; 4], vec![0.0; 4]);
+    assert!(s.tangent(&mut k, &mut c));
+    let h = 1e-6;
+    for j in 0..2 {
+        for (which, tangent) in [(0, &k), (1, &c)] {
+            let mut f = [[0.0; 2]; 2];
+            for (side, sign) in [(0, 1.0), (1, -1.0)] {
+                let (mut up, mut vp) = (u, v);
+                if which == 0 {
+                    up[j] += sign * h;
+                } else {
+                    vp[j] += sign * h;
+                }
+                s.set_trial(&up, &vp, 0.01, 0.0).unwrap();
+                f[side].copy_from_slice(s.restoring_force());
+            }
+            for i in 0..2 {
+                let fd = (f[0][i] - f[1][i]) / (2.0 * h);
+                let an = tangent[i + 2 * j];
+                assert!(
+                    (fd - an).abs() <= 1e-6 * an.abs().max(1.0),
+                    "{} ({i}, {j}): {an} vs finite difference {fd}",
+                    if which == 0 { "K" } else { "C" }
+                );
+            }
+        }
+    }
+}

@@ -30,6 +30,7 @@
 //! The bridge's parameters are a [`Geometry`] (its defaults are the constants of
 //! [`geometry`]), carried by each [`Case`]. By concern: [`geometry`] (dimensions, devices,
 //! records and their kinematics), [`model`] (the FE model, its supports and a run),
+//! [`hybrid`] (the same bridge as the substructured hybrid model of Fig. 3.5),
 //! [`control`] (design model, LQR and SMC) and [`tuning`] (optimal passive designs, the
 //! six-case study, the controller tuning).
 
@@ -58,11 +59,13 @@ use seisfe_solvers::{KrylovNewton, Newmark, NewtonLineSearch, NormTest};
 
 pub mod control;
 pub mod geometry;
+pub mod hybrid;
 pub mod model;
 pub mod tuning;
 
 pub use control::*;
 pub use geometry::*;
+pub use hybrid::*;
 pub use model::*;
 pub use tuning::*;
 

@@ -74,6 +74,10 @@ pub struct History {
     pub control: Vec<[[f64; 2]; 3]>,
     /// Total deck acceleration at the bridge center `[dir]` (m/s^2).
     pub deck_accel: Vec<[f64; 2]>,
+    /// Column drift `[dir]`: pier-cap displacement relative to the pile cap (m).
+    pub column_drift: Vec<[f64; 2]>,
+    /// Fluid damper force `[loc][dir]` per step (kN, location total; zero without dampers).
+    pub damper_force: Vec<[[f64; 2]; 3]>,
     /// The bridge of the run.
     pub geometry: Geometry,
 }
@@ -276,7 +280,16 @@ pub(super) fn support_motion(inp: &Input, node: u32, dir: usize) -> Result<Suppo
     })
 }
 
-/// Runs `case` under `inp` at `substeps` analysis steps per record step.
+/// The force of material `index` of a zero-length element (NaN where it has none).
+fn material_force(e: &dyn seisfe_kernel::Element, index: usize) -> f64 {
+    e.response(&Response::Material { index })
+        .and_then(|r| r.first().copied())
+        .unwrap_or(f64::NAN)
+}
+
+/// Runs `case` under `inp` at `substeps` analysis steps per record step: the complete FE
+/// model (average-acceleration Newmark, Krylov-Newton) for passive cases, the controlled
+/// alpha-OS for active ones. [`run_hybrid`] runs a passive case as the hybrid model.
 pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Error> {
     let mut d = model(case)?;
     for &(node, dir) in &SUPPORTS {
@@ -328,15 +341,16 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Error> 
         let mut bearing = [[0.0; 2]; 3];
         let mut force = [[0.0; 2]; 3];
         let mut control = [[0.0; 2]; 3];
+        let mut damper = [[0.0; 2]; 3];
         for l in 0..3 {
             let e = d.element(EleTag(1 + l as u32))?;
             for dir in 0..2 {
                 bearing[l][dir] = d.node_disp(NodeTag(DECK_NODES[l]), dir)?
                     - d.node_disp(NodeTag(BELOW[l]), dir)?;
-                force[l][dir] = e
-                    .response(&Response::Material { index: dir })
-                    .and_then(|r| r.first().copied())
-                    .unwrap_or(f64::NAN);
+                force[l][dir] = material_force(e, dir);
+                if case.dampers {
+                    damper[l][dir] = material_force(d.element(EleTag(21 + l as u32))?, dir);
+                }
             }
         }
         if let Some(p) = &probe {
@@ -349,6 +363,11 @@ pub fn run(case: &Case, inp: &Input, substeps: usize) -> Result<History, Error> 
         h.bearing.push(bearing);
         h.bearing_force.push(force);
         h.control.push(control);
+        h.damper_force.push(damper);
+        h.column_drift.push([
+            d.node_disp(NodeTag(5), 0)? - d.node_disp(NodeTag(4), 0)?,
+            d.node_disp(NodeTag(5), 1)? - d.node_disp(NodeTag(4), 1)?,
+        ]);
         h.deck_accel.push([
             d.node_accel_total(NodeTag(12), 0)?,
             d.node_accel_total(NodeTag(12), 1)?,

@@ -85,6 +85,23 @@ impl FeSubstructure {
         })
     }
 
+    /// The matrix assembled with `coef` at the interface DOFs (`n x n`, column-major).
+    fn interface_matrix(&self, coef: TangentCoefficients) -> Vec<f64> {
+        let mut asm = self.asm.clone();
+        let mut values = vec![0.0; asm.pattern.nnz()];
+        asm.assemble(&self.domain, coef, &mut values);
+        let n = self.eqs.len();
+        let mut k = vec![0.0; n * n];
+        for (j, &ej) in self.eqs.iter().enumerate() {
+            for (i, &ei) in self.eqs.iter().enumerate() {
+                if let Some(s) = asm.pattern.slot(ei, ej) {
+                    k[i + n * j] = values[s];
+                }
+            }
+        }
+        k
+    }
+
     /// The wrapped domain (committed state after [`Substructure::commit`]).
     pub fn domain(&self) -> &Domain {
         &self.domain
@@ -133,25 +150,33 @@ impl Substructure for FeSubstructure {
         &self.force
     }
     fn initial_stiffness(&self) -> Vec<f64> {
-        let mut asm = self.asm.clone();
-        let mut values = vec![0.0; asm.pattern.nnz()];
-        let coef = TangentCoefficients {
+        self.interface_matrix(TangentCoefficients {
             stiffness: 1.0,
             damping: 0.0,
             mass: 0.0,
             initial_stiffness: true,
-        };
-        asm.assemble(&self.domain, coef, &mut values);
-        let n = self.eqs.len();
-        let mut k = vec![0.0; n * n];
-        for (j, &ej) in self.eqs.iter().enumerate() {
-            for (i, &ei) in self.eqs.iter().enumerate() {
-                if let Some(s) = asm.pattern.slot(ei, ej) {
-                    k[i + n * j] = values[s];
-                }
+        })
+    }
+    /// The assembled tangent and damping tangent of the elements at the last trial, at the
+    /// interface DOFs.
+    fn tangent(&self, k: &mut [f64], c: &mut [f64]) -> bool {
+        for (coef, out) in [
+            (TangentCoefficients::STATIC, k),
+            (
+                TangentCoefficients {
+                    stiffness: 0.0,
+                    damping: 1.0,
+                    mass: 0.0,
+                    initial_stiffness: false,
+                },
+                c,
+            ),
+        ] {
+            for (o, x) in out.iter_mut().zip(self.interface_matrix(coef)) {
+                *o += x;
             }
         }
-        k
+        true
     }
     fn commit(&mut self) -> Result<(), SubstructureError> {
         self.asm

@@ -8,6 +8,7 @@ mod fig2_4;
 mod fig2_9;
 mod fig3_10;
 mod fig3_11;
+mod fig3_5;
 mod fig3_8;
 mod fig4_10;
 mod fig4_13;
@@ -47,6 +48,7 @@ pub fn all() -> Vec<Entry> {
         fig2_10::entries(),
         table3_1::entries(),
         table3_2::entries(),
+        fig3_5::entries(),
         fig3_8::entries(),
         fig3_10::entries(),
         fig3_11::entries(),

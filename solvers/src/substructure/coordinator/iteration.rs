@@ -82,7 +82,8 @@ impl AccelIteration {
 }
 
 /// Convergence: `max |F| <= tol`; or, when the update of `a` is at round-off
-/// (`max |da| <= 1e-9 max |a|`, or Newton's line search finds no decrease),
+/// (`max |da| <= 1e-9 max |a|`, or Newton's line search finds no decrease or has to damp
+/// the step),
 /// `max |F| <= stalled_tol`: at a damper velocity `v ~ 0`
 /// the force `c |v|^alpha` turns the round-off of `v` into a residual `~ c (eps |v|)^alpha`
 /// that no iteration removes.
@@ -259,8 +260,12 @@ impl AlphaOsCoordinator {
             a.copy_from_slice(&trial);
             f.copy_from_slice(&f_trial);
             delta.iter_mut().for_each(|d| *d *= lambda);
-            // no decrease along the Newton direction: the residual is at its round-off floor
-            if test.converged(f, &delta, a) || (stuck && max_abs(f) <= test.stalled_tol) {
+            // no decrease along the Newton direction, or only a damped step below the
+            // stalled tolerance: the residual is at its round-off floor (the damper law's
+            // unbounded slope at v = 0 makes the Newton model invalid there)
+            if test.converged(f, &delta, a)
+                || ((stuck || lambda < 1.0) && max_abs(f) <= test.stalled_tol)
+            {
                 return Ok(Some(k));
             }
         }
