@@ -175,6 +175,8 @@ struct FactorKey {
     dt: f64,
     initial_stiffness: bool,
     rayleigh: Option<Rayleigh>,
+    /// [`Domain::set_modal_damping`] calls so far.
+    modal: u64,
 }
 
 fn solver_error(asm: &Assembler, domain: &Domain, time: f64, e: SolveError) -> AnalysisError {
@@ -267,6 +269,7 @@ impl NonlinearSystem for View<'_> {
             dt: self.st.dt,
             initial_stiffness: coef.initial_stiffness,
             rayleigh: self.ops.domain.rayleigh,
+            modal: self.ops.domain.modal_generation,
         };
         if constant && *self.factored == Some(key) {
             return Ok(());

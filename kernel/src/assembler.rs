@@ -6,6 +6,7 @@ use crate::domain::Domain;
 use crate::element::{Element, ElementTrial};
 use crate::error::{AnalysisError, ModelError};
 use crate::linear::SparsityPattern;
+use crate::modal_damping::ModalDamping;
 use crate::numbering::Numberer;
 use crate::pattern::LoadPattern;
 use crate::rayleigh::Rayleigh;
@@ -407,6 +408,9 @@ impl Assembler {
                     nf[i] -= m * (self.a[i] + alpha_m * self.v[i]);
                 }
             }
+            if let Some(md) = &domain.modal_damping {
+                md.subtract_force(&self.v, nf);
+            }
             for p in &domain.patterns {
                 if let LoadPattern::UniformExcitation { dir, accel, .. } = p {
                     let ag = accel.factor(ctx.time);
@@ -506,6 +510,38 @@ impl Assembler {
                 values[slot] += node_coef * c * self.nodal_mass[i];
             }
         }
+        if let (Some(md), true) = (&domain.modal_damping, cc != 0.0) {
+            self.add_modal_damping(md, cc, values);
+        }
+    }
+
+    /// `values += cc C` of the modal damping, at the stored entries only (as OpenSees: the
+    /// full `C` is in the residual, see [`ModalDamping`]).
+    fn add_modal_damping(&self, md: &ModalDamping, cc: f64, values: &mut [f64]) {
+        let modes = md.equation_modes(self.dofs.neq, |x, out| self.dofs.project(x, out));
+        let p = &self.pattern;
+        for j in 0..p.n {
+            for slot in p.col_ptr[j]..p.col_ptr[j + 1] {
+                let i = p.row_idx[slot];
+                values[slot] += cc * modes.iter().map(|(c, e)| c * e[i] * e[j]).sum::<f64>();
+            }
+        }
+    }
+
+    /// `out = M x` in node-DOF space (nodal and element masses; `out` overwritten).
+    pub fn mass_product_dofs(&self, x: &[f64], out: &mut [f64]) {
+        for ((o, &m), &xi) in out.iter_mut().zip(&self.nodal_mass).zip(x) {
+            *o = m * xi;
+        }
+        for w in &self.work {
+            if let Some(m) = &w.mass {
+                for (k, &dk) in w.dofs.iter().enumerate() {
+                    for (j, &dj) in w.dofs.iter().enumerate() {
+                        out[dk] += m[(k, j)] * x[dj];
+                    }
+                }
+            }
+        }
     }
 
     /// `out = M x` in equation space (nodal and element masses).
@@ -513,23 +549,14 @@ impl Assembler {
         // prescribed DOFs do not move in the product: their terms are zero
         let zeros = &mut self.product_out;
         zeros.iter_mut().for_each(|v| *v = 0.0);
-        let xn = &mut self.product_in;
-        self.dofs.expand(x, zeros, xn);
-        let fn_ = &mut self.product_out;
-        for (i, &m) in self.nodal_mass.iter().enumerate() {
-            fn_[i] = m * xn[i];
-        }
-        for w in &self.work {
-            if let Some(m) = &w.mass {
-                for (k, &dk) in w.dofs.iter().enumerate() {
-                    for (j, &dj) in w.dofs.iter().enumerate() {
-                        fn_[dk] += m[(k, j)] * xn[dj];
-                    }
-                }
-            }
-        }
+        let mut xn = std::mem::take(&mut self.product_in);
+        self.dofs.expand(x, zeros, &mut xn);
+        let mut fn_ = std::mem::take(&mut self.product_out);
+        self.mass_product_dofs(&xn, &mut fn_);
         out.iter_mut().for_each(|v| *v = 0.0);
-        self.dofs.project(fn_, out);
+        self.dofs.project(&fn_, out);
+        self.product_in = xn;
+        self.product_out = fn_;
     }
 
     /// Reference load `sum dlambda/dt * P` of the plain patterns that are not constant, in

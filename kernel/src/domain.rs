@@ -4,6 +4,7 @@
 use crate::constraint::{MpConstraint, SpConstraint, SpKind};
 use crate::element::{Element, ElementError};
 use crate::error::ModelError;
+use crate::modal_damping::ModalDamping;
 use crate::node::Node;
 use crate::pattern::{LoadPattern, NodalLoad};
 use crate::rayleigh::Rayleigh;
@@ -29,6 +30,9 @@ pub struct Domain {
     pub(crate) mps: Vec<MpConstraint>,
     pub(crate) patterns: Vec<LoadPattern>,
     pub(crate) rayleigh: Option<Rayleigh>,
+    pub(crate) modal_damping: Option<ModalDamping>,
+    /// Counts the changes of `modal_damping` (a reused factorization depends on it).
+    pub(crate) modal_generation: u64,
     pub(crate) time: f64,
     dof_offset: Vec<usize>,
     pub(crate) disp: Vec<f64>,
@@ -81,6 +85,8 @@ impl Domain {
             mps: Vec::new(),
             patterns: Vec::new(),
             rayleigh: None,
+            modal_damping: None,
+            modal_generation: 0,
             time: 0.0,
             dof_offset: vec![0],
             disp: Vec::new(),
@@ -583,6 +589,27 @@ impl Domain {
                 }
             }
         }
+    }
+
+    /// Sets (or, with `None`, removes) modal damping (OpenSees `modalDamping`); its shapes
+    /// must span this domain's DOFs (build it from this domain's modes).
+    pub fn set_modal_damping(&mut self, m: Option<ModalDamping>) -> Result<(), ModelError> {
+        if let Some(md) = &m {
+            if md.num_dofs() != self.total_dofs() {
+                return Err(ModelError::Invalid {
+                    object: "modalDamping".into(),
+                    reason: format!(
+                        "its mode shapes have {} DOFs, the model {}: run eigen again after \
+                         changing the model",
+                        md.num_dofs(),
+                        self.total_dofs()
+                    ),
+                });
+            }
+        }
+        self.modal_damping = m;
+        self.modal_generation += 1;
+        Ok(())
     }
 
     /// Sets Rayleigh damping.

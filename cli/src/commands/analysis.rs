@@ -45,6 +45,8 @@ pub struct Strategy {
     /// Mode shapes of the last `eigen` over all node DOFs, scaled as OpenSees's solver
     /// scales them (`nodeEigenvector`).
     pub eigenvectors: Vec<Vec<f64>>,
+    /// Eigenvalues of the last `eigen` (for `modalDamping`, with [`Self::eigenvectors`]).
+    pub eigenvalues: Vec<f64>,
 }
 
 fn integrator(words: &[String]) -> Result<Box<dyn Integrator>, CliError> {
@@ -452,6 +454,7 @@ pub fn eigen(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let n = n.ok_or_else(|| a.error("missing numModes"))?;
     s.flush_pattern()?;
     s.strategy.eigenvectors.clear();
+    s.strategy.eigenvalues.clear();
     let d = s.domain("eigen")?;
     // OpenSees's FullGenEigenSolver ignores -findLargest; its ARPACK solvers honour it
     let largest = largest && !dense;
@@ -468,6 +471,7 @@ pub fn eigen(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
                 .into_iter()
                 .map(|phi| if dense { unit_max(phi) } else { phi })
                 .collect();
+            s.strategy.eigenvalues = modes.eigenvalues;
             Ok(Reply::Value(v.join(" ")))
         }
         Err(AnalysisError::InvalidParameter { object, reason }) => {
@@ -537,9 +541,11 @@ pub fn wipe_analysis(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     // in the nodes)
     let ndf = s.strategy.default_ndf;
     let eigenvectors = std::mem::take(&mut s.strategy.eigenvectors);
+    let eigenvalues = std::mem::take(&mut s.strategy.eigenvalues);
     s.strategy = Strategy {
         default_ndf: ndf,
         eigenvectors,
+        eigenvalues,
         ..Strategy::default()
     };
     Ok(Reply::empty())

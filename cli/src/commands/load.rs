@@ -6,8 +6,8 @@ use crate::commands::path_time::PathTimeSeries;
 use crate::error::{CliError, Context};
 use crate::session::{PendingPattern, Reply, Session};
 use seisfe::kernel::{
-    ConstantSeries, FnSeries, LinearSeries, LoadPattern, NodeTag, PathSeries, Rayleigh, TimeSeries,
-    TrigSeries,
+    ConstantSeries, FnSeries, LinearSeries, LoadPattern, ModalDamping, Modes, NodeTag, PathSeries,
+    Rayleigh, TimeSeries, TrigSeries,
 };
 
 /// Whitespace-separated numbers of a file (OpenSees `-filePath`).
@@ -352,6 +352,30 @@ pub fn sp(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     s.domain("sp")?
         .prescribe(NodeTag(node), dof_1 - 1, value, series, None, None)
         .ctx(&format!("sp {node}"))?;
+    Ok(Reply::empty())
+}
+
+/// `modalDamping factor <factor ...>`: damping ratios in the modes of the last `eigen`
+/// (one for every mode, or one per mode), OpenSees's modal damping (see
+/// [`seisfe_kernel::ModalDamping`]).
+pub fn modal_damping(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    let mut zetas = vec![a.f64("factor")?];
+    while a.next_is_number() {
+        zetas.push(a.f64("factor")?);
+    }
+    a.finish()?;
+    if s.strategy.eigenvalues.is_empty() {
+        return Err(a.error("no modes: run eigen first"));
+    }
+    // the shapes as `eigen` scaled them (nodeEigenvector), as OpenSees uses them: mass-
+    // normalized, except the unit-largest-component shapes of `-fullGenLapack`
+    let modes = Modes {
+        eigenvalues: s.strategy.eigenvalues.clone(),
+        shapes: s.strategy.eigenvectors.clone(),
+    };
+    let d = s.domain("modalDamping")?;
+    let md = ModalDamping::from_modes(d, &modes, &zetas).ctx("modalDamping")?;
+    d.set_modal_damping(Some(md)).ctx("modalDamping")?;
     Ok(Reply::empty())
 }
 

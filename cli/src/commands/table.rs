@@ -185,6 +185,13 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
         run: load::imposed_motion,
     },
     Command {
+        name: "modalDamping",
+        usage: "`factor <factor ...>`: damping ratios in the modes of the last `eigen` (one for every mode or one per mode); the damping force in the residual, the tangent at the stored entries; after `eigen -fullGenLapack` its unit-largest-component shapes are used as they are (as OpenSees: the ratios are then not the modes' damping ratios)",
+        not_yet: "`modalDampingQ`",
+        block: false,
+        run: load::modal_damping,
+    },
+    Command {
         name: "rayleigh",
         usage: "`alphaM betaK betaKinit betaKcomm`",
         not_yet: "",
