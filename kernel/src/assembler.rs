@@ -521,9 +521,9 @@ impl Assembler {
         let modes = md.equation_modes(self.dofs.neq, |x, out| self.dofs.project(x, out));
         let p = &self.pattern;
         for j in 0..p.n {
-            for slot in p.col_ptr[j]..p.col_ptr[j + 1] {
-                let i = p.row_idx[slot];
-                values[slot] += cc * modes.iter().map(|(c, e)| c * e[i] * e[j]).sum::<f64>();
+            let range = p.col_ptr[j]..p.col_ptr[j + 1];
+            for (v, &i) in values[range.clone()].iter_mut().zip(&p.row_idx[range]) {
+                *v += cc * modes.iter().map(|(c, e)| c * e[i] * e[j]).sum::<f64>();
             }
         }
     }
