@@ -3,8 +3,9 @@
 //! [`Session`]. Tcl itself provides `set`, `expr`, `proc`, `foreach`, `source`, `puts`, ...
 
 use crate::commands::table::COMMANDS;
+use crate::error::CliError;
 use crate::session::{Reply, RunMode, Session};
-use crate::tcl::Interp;
+use crate::tcl::{Interp, TclResult};
 use std::cell::RefCell;
 use std::path::Path;
 use std::rc::Rc;
@@ -54,26 +55,52 @@ rename exit ::seisfe::tcl_exit
 proc exit {{code 0}} { return -code error -errorcode [list SEISFE_EXIT $code] "exit $code" }
 "#;
 
+/// `cmd words` through the session.
+fn dispatch(session: &RefCell<Session>, cmd: &str, words: Vec<String>) -> Result<Reply, CliError> {
+    match session.try_borrow_mut() {
+        Ok(mut session) => session.dispatch(cmd, words),
+        Err(_) => Err(CliError::input(cmd, "re-entrant call")),
+    }
+}
+
+/// Registers the OpenSees commands. A command without a body is a Tcl object command of
+/// its own (its value the result, its error a Tcl error: one call per use, which keeps an
+/// `analyze 1` loop as fast as one `analyze N`); a command with a body (`pattern`,
+/// `section Fiber`, ...) is a proc that evaluates the body in the caller's scope through
+/// `::seisfe::reply`.
 fn register(interp: &Interp, session: Rc<RefCell<Session>>) -> Result<(), String> {
+    let native = session.clone();
     interp.create_command("::seisfe::native", move |words| {
         let mut words = words.into_iter();
         let cmd = words.next().unwrap_or_default();
-        let reply = match session.try_borrow_mut() {
-            Ok(mut session) => session.dispatch(&cmd, words.collect()),
-            Err(_) => Err(crate::error::CliError::input(&cmd, "re-entrant call")),
-        };
-        Ok(match reply {
-            Ok(Reply::Value(v)) => vec!["ok".into(), v],
-            Ok(Reply::Body(b)) => vec!["body".into(), b],
-            Err(e) => vec!["err".into(), e.to_string()],
-        })
+        Ok(TclResult::List(
+            match dispatch(&native, &cmd, words.collect()) {
+                Ok(Reply::Value(v)) => vec!["ok".into(), v],
+                Ok(Reply::Body(b)) => vec!["body".into(), b],
+                Err(e) => vec!["err".into(), e.to_string()],
+            },
+        ))
     })?;
     interp.eval(GLUE)?;
     interp.eval(crate::commands::info::TCL_PROCS)?;
-    for c in COMMANDS.commands().iter().map(|c| c.name) {
-        interp.eval(&format!(
-            "proc ::{c} args {{ ::seisfe::reply [::seisfe::native {c} {{*}}$args] }}"
-        ))?;
+    for c in COMMANDS.commands() {
+        let name = c.name;
+        if c.block {
+            interp.eval(&format!(
+                "proc ::{name} args {{ ::seisfe::reply [::seisfe::native {name} {{*}}$args] }}"
+            ))?;
+        } else {
+            let session = session.clone();
+            interp.create_command(&format!("::{name}"), move |words| {
+                match dispatch(&session, name, words) {
+                    Ok(Reply::Value(v)) => Ok(TclResult::Value(v)),
+                    Ok(Reply::Body(_)) => Err(format!(
+                        "{name}: internal error: a body from a command registered without one"
+                    )),
+                    Err(e) => Err(e.to_string()),
+                }
+            })?;
+        }
     }
     Ok(())
 }

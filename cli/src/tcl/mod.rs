@@ -10,9 +10,17 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::{self, NonNull};
 use std::sync::Once;
 
-/// A Rust command: called with the words after the command name; `Ok` gives the words of
-/// the result (a Tcl list), `Err` raises a Tcl error with the message.
-pub type Command = dyn FnMut(Vec<String>) -> Result<Vec<String>, String>;
+/// The result of a Rust command.
+pub enum TclResult {
+    /// A Tcl list of these words.
+    List(Vec<String>),
+    /// This string as it is.
+    Value(String),
+}
+
+/// A Rust command: called with the words after the command name; `Ok` gives the result,
+/// `Err` raises a Tcl error with the message.
+pub type Command = dyn FnMut(Vec<String>) -> Result<TclResult, String>;
 
 /// A Tcl interpreter (not `Send`: Tcl ties an interpreter to the thread that created it).
 pub struct Interp {
@@ -79,7 +87,8 @@ unsafe extern "C" fn call_command(
     let outcome = catch_unwind(AssertUnwindSafe(|| command(words)))
         .unwrap_or_else(|_| Err("internal error: the command panicked".to_string()));
     let (code, result) = match outcome {
-        Ok(list) => (ffi::TCL_OK, list_obj(&list)),
+        Ok(TclResult::List(list)) => (ffi::TCL_OK, list_obj(&list)),
+        Ok(TclResult::Value(value)) => (ffi::TCL_OK, new_string_obj(&value)),
         Err(message) => (ffi::TCL_ERROR, new_string_obj(&message)),
     };
     match result {
@@ -203,7 +212,7 @@ impl Interp {
     pub fn create_command(
         &self,
         name: &str,
-        command: impl FnMut(Vec<String>) -> Result<Vec<String>, String> + 'static,
+        command: impl FnMut(Vec<String>) -> Result<TclResult, String> + 'static,
     ) -> Result<(), String> {
         let cname = c_string(name, "command name")?;
         let boxed: Box<Box<Command>> = Box::new(Box::new(command));
@@ -255,14 +264,20 @@ mod tests {
         interp
             .create_command("join_words", |w| match w.as_slice() {
                 [] => Err("no words".to_string()),
-                _ => Ok(vec![w.join("+"), "x y".to_string()]),
+                _ => Ok(TclResult::List(vec![w.join("+"), "x y".to_string()])),
             })
+            .unwrap();
+        interp
+            .create_command("echo_value", |w| Ok(TclResult::Value(w.join(" "))))
             .unwrap();
         assert_eq!(
             interp.eval("join_words 1 {2 3} 4").unwrap(),
             "{1+2 3+4} {x y}"
         );
         assert_eq!(interp.eval("llength [join_words a]").unwrap(), "2");
+        // a value is the result as it is, not a one-element list
+        assert_eq!(interp.eval("echo_value 1.5 {2 3}").unwrap(), "1.5 2 3");
+        assert_eq!(interp.eval("llength [echo_value 1.5 2]").unwrap(), "2");
         assert_eq!(interp.eval("join_words"), Err("no words".to_string()));
         assert_eq!(interp.eval("expr {6 * 7}").unwrap(), "42");
         assert!(interp.eval("expr {").is_err());
