@@ -357,7 +357,7 @@ pub fn sp(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
 
 /// `modalDamping factor <factor ...>`: damping ratios in the modes of the last `eigen`
 /// (one for every mode, or one per mode), OpenSees's modal damping (see
-/// [`seisfe_kernel::ModalDamping`]).
+/// [`seisfe::kernel::ModalDamping`]).
 pub fn modal_damping(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let mut zetas = vec![a.f64("factor")?];
     while a.next_is_number() {
