@@ -3,7 +3,7 @@
 //! name from scripts).
 
 use crate::commands::table::COMMANDS;
-use crate::{check, motion_info, native, run_script, Ending, RunMode};
+use crate::{check, ensemble, motion_info, native, run_script, Ending, RunMode};
 use clap::{Parser, Subcommand};
 use seisfe_registry::{compatibility_markdown, Registry};
 use std::path::{Path, PathBuf};
@@ -51,6 +51,30 @@ enum Command {
     /// Prints the compatibility table (Markdown) of the commands and of every element,
     /// uniaxial material and section registered.
     Compatibility,
+    /// Runs a study plan (records x intensities x parameters) of a Tcl model, one row per
+    /// case in DIR/results.csv; distributed over the ranks under mpirun.
+    Ensemble {
+        /// The plan (TOML; see the README's Ensembles section).
+        plan: PathBuf,
+        /// The study folder (results.csv, ida.csv, fragility.csv, cases/).
+        #[arg(long)]
+        out: PathBuf,
+        /// Complete the results.csv in DIR: run only the cases without a row.
+        #[arg(long)]
+        resume: bool,
+        /// Overrides a plan variable of [model.vars] (repeatable).
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        sets: Vec<String>,
+        /// Worker threads in one process (default: every core).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// A results.csv of an earlier run whose wall times order the cases (longest first).
+        #[arg(long)]
+        times: Option<PathBuf>,
+        /// No progress lines on stderr.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Ground-motion records.
     Motions {
         #[command(subcommand)]
@@ -161,7 +185,40 @@ pub fn main_with(registry: Registry) -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
+    // MPI, when a launcher started the process; finalised when this returns
+    let _mpi = crate::parallel::Mpi::start();
     match cli.command {
+        Command::Ensemble {
+            plan,
+            out,
+            resume,
+            sets,
+            jobs,
+            times,
+            quiet,
+        } => {
+            let opts = ensemble::Options {
+                plan,
+                out,
+                resume,
+                sets,
+                jobs,
+                times,
+                quiet,
+            };
+            match ensemble::run(registry, &opts) {
+                Ok(summary) => {
+                    for line in &summary.fragility {
+                        println!("{line}");
+                    }
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Command::Run { script, out, quiet } => run(&registry, &script, out, false, quiet),
         Command::Check { script } => run(&registry, &script, None, true, true),
         Command::Compatibility => {

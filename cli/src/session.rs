@@ -76,6 +76,14 @@ pub struct RunMode {
     pub registry: Arc<Registry>,
 }
 
+/// Whether this process has not said `message` yet (notes and warnings of every session).
+fn first_in_process(message: &str) -> bool {
+    static SAID: std::sync::Mutex<BTreeSet<String>> = std::sync::Mutex::new(BTreeSet::new());
+    SAID.lock()
+        .map(|mut said| said.insert(message.to_string()))
+        .unwrap_or(true)
+}
+
 /// Everything an OpenSees script defines.
 pub struct Session {
     /// How the script is run.
@@ -140,17 +148,18 @@ impl Session {
         }
     }
 
-    /// Says `message` once on stderr (mappings of OpenSees names to seisfe objects).
+    /// Says `message` once on stderr (mappings of OpenSees names to seisfe objects): once
+    /// per session and once per process (the cases of `seisfe ensemble` share one stderr).
     pub fn note(&mut self, message: String) {
-        if self.notes.insert(message.clone()) {
+        if self.notes.insert(message.clone()) && first_in_process(&message) {
             eprintln!("note: {message}");
         }
     }
 
     /// Says `message` once on stderr as a warning (an OpenSees feature accepted without
-    /// effect here).
+    /// effect here), once per session and once per process.
     pub fn warn_once(&mut self, message: String) {
-        if self.notes.insert(message.clone()) {
+        if self.notes.insert(message.clone()) && first_in_process(&message) {
             eprintln!("warning: {message}");
         }
     }

@@ -102,6 +102,7 @@ fn register(interp: &Interp, session: Rc<RefCell<Session>>) -> Result<(), String
             })?;
         }
     }
+    interp.eval(crate::commands::info::TCL_WRAPPERS)?;
     Ok(())
 }
 
@@ -126,6 +127,16 @@ fn error_line(info: &str) -> Option<usize> {
 /// Runs the OpenSees script at `path` (the working directory becomes the script's folder,
 /// so data files are found as OpenSees finds them when run there).
 pub fn run_script(path: &Path, mode: RunMode) -> Result<Outcome, String> {
+    run_script_with(path, mode, &[])
+}
+
+/// [`run_script`] with the global Tcl variables `vars` (name, value) set before the script
+/// runs: the case variables of `seisfe ensemble` (`record`, `scale`, ...).
+pub fn run_script_with(
+    path: &Path,
+    mode: RunMode,
+    vars: &[(String, String)],
+) -> Result<Outcome, String> {
     let script = path
         .canonicalize()
         .map_err(|e| format!("cannot open '{}': {e}", path.display()))?;
@@ -137,6 +148,9 @@ pub fn run_script(path: &Path, mode: RunMode) -> Result<Outcome, String> {
     // (spaces, braces, brackets, `$`) is safe
     interp.set_var("::seisfe::dir", &dir.display().to_string())?;
     interp.set_var("::seisfe::script", &script.display().to_string())?;
+    for (name, value) in vars {
+        interp.set_var(name, value)?;
+    }
     interp
         .eval(DRIVER)
         .map_err(|e| format!("Tcl driver failed: {e}"))?;

@@ -1,20 +1,110 @@
-//! Commands that report on the model or the run rather than change it: `getPID`, `getNP`,
-//! `getNodeTags`, `getEleTags`, `initialize`, and the window recorders (`recorder plot`,
-//! `recorder display`), which have no window here.
+//! Commands that report on the model or the run rather than change it: `getNodeTags`,
+//! `getEleTags`, `initialize`, the window recorders (`recorder plot`, `recorder display`),
+//! which have no window here, and OpenSeesMP's process commands (`getPID`, `getNP`,
+//! `barrier`, `send`, `recv`, `Bcast`) over [`crate::parallel`].
 
 use crate::args::Args;
 use crate::error::CliError;
+use crate::parallel::{self, Source};
 use crate::session::{Reply, Session};
 
 /// Tcl procedures that must run in the caller's scope: `pset name value` is OpenSees's
 /// parameter-aware `set`; without parameters (not supported) it is exactly `set`.
 pub const TCL_PROCS: &str = "proc ::pset {name value} { uplevel 1 [list set $name $value] }\n";
 
-/// `getPID`: the rank of this process, 0 (one process, as OpenSees run sequentially).
-/// `getNP`: the number of processes, 1.
+/// Tcl wrappers installed after the command procedures: `recv ... varName` sets `varName`
+/// in the caller's scope to what the native `recv` (without the variable) returns.
+pub const TCL_WRAPPERS: &str = r#"
+rename ::recv ::seisfe::recv
+proc ::recv args {
+    if {[llength $args] < 1} { return -code error -errorcode SEISFE "recv: missing varName (usage: recv <-pid pid|ANY> varName)" }
+    set value [::seisfe::recv {*}[lrange $args 0 end-1]]
+    uplevel 1 [list set [lindex $args end] $value]
+}
+"#;
+
+/// `getPID`: the rank of this process (0 without MPI). `getNP`: the number of processes
+/// (1 without MPI).
 pub fn process(_s: &mut Session, a: &mut Args, name: &str) -> Result<Reply, CliError> {
     a.finish()?;
-    Ok(Reply::Value(if name == "getNP" { "1" } else { "0" }.into()))
+    let n = if name == "getNP" {
+        parallel::size()
+    } else {
+        parallel::rank()
+    };
+    Ok(Reply::Value(n.to_string()))
+}
+
+/// `barrier`: waits for every process (`MPI_Barrier`).
+pub fn barrier(_s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    a.finish()?;
+    parallel::barrier();
+    Ok(Reply::empty())
+}
+
+/// The `-pid pid` of `send`: a rank number.
+fn pid(a: &mut Args) -> Result<usize, CliError> {
+    let word = a.word("pid")?;
+    word.parse()
+        .map_err(|_| a.error(format!("pid must be a process number, got '{word}'")))
+}
+
+/// `send -pid pid data`: `data` to process `pid`; `send data` (process 0 only): `data` to
+/// every other process, each receiving it with `recv varName` (OpenSeesMP's broadcast).
+pub fn send(_s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    if a.peek() == Some("-pid") && a.remaining() > 1 {
+        a.word("-pid")?;
+        let to = pid(a)?;
+        let data = a.word("data")?;
+        a.finish()?;
+        parallel::send(to, &data).map_err(|e| a.error(e))?;
+    } else {
+        let data = a.word("data")?;
+        a.finish()?;
+        if parallel::rank() != 0 {
+            return Err(a.error(
+                "only process 0 can broadcast (send data without -pid); use send -pid pid data",
+            ));
+        }
+        parallel::broadcast(&data);
+    }
+    Ok(Reply::empty())
+}
+
+/// `recv -pid pid|ANY varName`: the next message of `send -pid` from `pid` (or any
+/// process); `recv varName` (not on process 0): process 0's broadcast. The Tcl wrapper of
+/// [`TCL_WRAPPERS`] sets `varName`; the command itself returns the message.
+pub fn recv(_s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    if a.is_empty() {
+        if parallel::rank() == 0 {
+            return Err(a.error(
+                "process 0 cannot receive a broadcast (it sends them); use recv -pid pid varName",
+            ));
+        }
+        return Ok(Reply::Value(parallel::broadcast("")));
+    }
+    let option = a.word("-pid")?;
+    if option != "-pid" {
+        return Err(a.unknown_option(&option));
+    }
+    let from = match a.peek() {
+        Some("ANY" | "ANY_SOURCE" | "MPI_ANY_SOURCE") => {
+            a.word("pid")?;
+            Source::Any
+        }
+        _ => Source::Rank(pid(a)?),
+    };
+    a.finish()?;
+    let message = parallel::recv(from).map_err(|e| a.error(e))?;
+    Ok(Reply::Value(message))
+}
+
+/// `Bcast value`: process 0's `value` on every process (a collective: every process calls
+/// it; the value given on the others is replaced by process 0's), `value` itself without MPI.
+pub fn bcast(_s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    let value = a.word("value")?;
+    a.finish()?;
+    Ok(Reply::Value(parallel::broadcast(&value)))
 }
 
 fn tag_list(tags: impl Iterator<Item = u32>) -> Reply {

@@ -1,0 +1,72 @@
+//! The cases over the ranks of an `mpirun` job (feature `mpi`): rank 0 hands out one case
+//! at a time to whichever worker asks (rank 1 .. N-1, each running its case in its own
+//! session), receives the row back, writes it and gives that worker the next case; a
+//! worker asks first with an empty message, and a case index < 0 dismisses it.
+//!
+//! A worker that dies takes the job down (Open MPI aborts the others and names the rank);
+//! the rows written up to then are whole, and `--resume` runs the cases left.
+
+use super::case::{self, Context};
+use super::plan::{Case, Plan};
+use super::results::{has_collapse, Row};
+use mpi::topology::SimpleCommunicator;
+use mpi::traits::{Communicator, Destination, Source};
+
+/// Tag of the case indices rank 0 sends.
+const WORK: i32 = 21;
+/// Tag of the rows (and the first, empty, request) a worker sends.
+const ROW: i32 = 22;
+
+/// Rank 0: hands out `order` (indices into the plan's cases) to the workers and calls
+/// `sink` with each row; returns once every worker is dismissed.
+pub fn coordinate(
+    comm: &SimpleCommunicator,
+    plan: &Plan,
+    order: &[usize],
+    sink: &mut dyn FnMut(Row),
+) -> Result<(), String> {
+    let mut active = comm.size() as usize - 1;
+    let mut next = 0;
+    let mut failure = None;
+    while active > 0 {
+        let (bytes, status) = comm.any_process().receive_vec_with_tag::<u8>(ROW);
+        let from = status.source_rank();
+        if !bytes.is_empty() {
+            let parsed = String::from_utf8(bytes)
+                .map_err(|_| "not UTF-8".to_string())
+                .and_then(|l| Row::parse(l.trim_end(), plan));
+            match parsed {
+                Ok(row) => sink(row),
+                Err(e) => failure = Some(format!("rank {from} sent a bad row: {e}")),
+            }
+        }
+        let index = match order.get(next) {
+            Some(&i) if failure.is_none() => {
+                next += 1;
+                i as i64
+            }
+            _ => {
+                active -= 1;
+                -1
+            }
+        };
+        comm.process_at_rank(from).send_with_tag(&index, WORK);
+    }
+    failure.map_or(Ok(()), Err)
+}
+
+/// A worker rank: asks rank 0 for cases and runs them until dismissed.
+pub fn work(comm: &SimpleCommunicator, plan: &Plan, cases: &[Case], cx: &Context) {
+    let root = comm.process_at_rank(0);
+    let collapse_column = has_collapse(plan);
+    let ask: [u8; 0] = [];
+    root.send_with_tag(&ask[..], ROW);
+    loop {
+        let (index, _) = root.receive_with_tag::<i64>(WORK);
+        let Some(c) = usize::try_from(index).ok().and_then(|i| cases.get(i)) else {
+            break;
+        };
+        let row = case::run(plan, c, cx);
+        root.send_with_tag(row.line(collapse_column).as_bytes(), ROW);
+    }
+}
