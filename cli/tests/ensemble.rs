@@ -359,3 +359,118 @@ fn example_ida_one_process_and_mpirun_3_give_the_same_rows() {
         );
     }
 }
+
+/// Wall time of a study of `n` trivial cases (a Tcl script writing one number) on
+/// `ranks` MPI ranks (0: one process, one thread) and the mean wall time of its cases.
+fn trivial_study(dir: &Path, n: usize, ranks: usize) -> (f64, f64) {
+    let record = dir.join("tiny.AT2");
+    write_at2(&record, &[0.0, 0.1, 0.0, -0.1, 0.0], 0.01);
+    std::fs::write(
+        dir.join("one.tcl"),
+        "set f [open [file join $caseDir out.txt] w]\nputs $f \"1 $scale\"\nclose $f\n",
+    )
+    .unwrap();
+    let levels: Vec<String> = (0..n)
+        .map(|k| format!("{:?}", 1.0 + k as f64 * 1e-3))
+        .collect();
+    let plan = dir.join(format!("trivial{n}.toml"));
+    std::fs::write(
+        &plan,
+        format!(
+            "[model]\nscript = \"one.tcl\"\n[records]\nfiles = [{:?}]\n[levels]\nfactors = [{}]\n\
+             [[quantities]]\nname = \"s\"\nfile = \"out.txt\"\ncolumns = [2]\nreduce = \"final\"\n",
+            record.display().to_string(),
+            levels.join(", ")
+        ),
+    )
+    .unwrap();
+    let out = dir.join(format!("trivial{n}-{ranks}"));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut cmd = if ranks == 0 {
+        let mut c = Command::new(BIN);
+        c.args(["ensemble", "--jobs", "1"]);
+        c
+    } else {
+        let mut c = Command::new(mpirun().expect("mpirun"));
+        c.args(["--allow-run-as-root", "--oversubscribe", "-n"])
+            .arg((ranks + 1).to_string())
+            .args([BIN, "ensemble"]);
+        c
+    };
+    let start = Instant::now();
+    let o = cmd
+        .arg(&plan)
+        .arg("--quiet")
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let wall = start.elapsed().as_secs_f64();
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    let rows = csv_rows(&out.join("results.csv"));
+    let w = column(&rows[0], "wall_s");
+    let mean = rows[1..]
+        .iter()
+        .map(|r| r[w].parse::<f64>().unwrap())
+        .sum::<f64>()
+        / n as f64;
+    (wall, mean)
+}
+
+/// The overhead per case outside the cases: one process, and rank 0 with one worker
+/// (message round trip, row write). Run explicitly (see the README's Ensembles section):
+/// `cargo test -p seisfe-cli --profile test --test ensemble -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement (a minute), not a check"]
+fn overhead_per_case() {
+    let dir = common::scratch("ensemble-overhead");
+    let (small, large) = (50, 1000);
+    let mut setups = vec![(0, "one process, one thread")];
+    if mpirun().is_some() {
+        setups.push((1, "mpirun -n 2 (one worker)"));
+    }
+    // rank 0's own work per row: parse the worker's line, append it (with and without its
+    // fsync: group commit syncs once per batch of rows that arrived together)
+    trivial_study(&dir, small, 0);
+    let plan =
+        seisfe_cli::ensemble::plan::Plan::load(&dir.join(format!("trivial{small}.toml")), &[])
+            .unwrap();
+    let template = std::fs::read_to_string(dir.join(format!("trivial{small}-0/results.csv")))
+        .unwrap()
+        .lines()
+        .nth(1)
+        .unwrap()
+        .to_string();
+    for sync in [false, true] {
+        let rows_dir = dir.join(format!("rows-{sync}"));
+        let _ = std::fs::remove_dir_all(&rows_dir);
+        std::fs::create_dir_all(&rows_dir).unwrap();
+        let mut results =
+            seisfe_cli::ensemble::results::Results::open(&rows_dir, &plan, false).unwrap();
+        let n = 2000;
+        let start = Instant::now();
+        for k in 0..n {
+            let mut row = seisfe_cli::ensemble::results::Row::parse(&template, &plan).unwrap();
+            row.case = format!("c{k}");
+            results.append(row, sync).unwrap();
+        }
+        println!(
+            "rank 0 per row: parse + append {} fsync: {:.3} ms",
+            if sync { "with" } else { "without" },
+            start.elapsed().as_secs_f64() / n as f64 * 1e3
+        );
+    }
+    for (ranks, label) in setups {
+        let (t_small, _) = trivial_study(&dir, small, ranks);
+        let (t_large, case) = trivial_study(&dir, large, ranks);
+        let per_case = (t_large - t_small) / (large - small) as f64;
+        println!(
+            "{label}: {:.2} ms per case, of which {:.2} ms in the case and {:.2} ms outside it \
+             (start-up {:.2} s cancelled)",
+            per_case * 1e3,
+            case * 1e3,
+            (per_case - case) * 1e3,
+            t_small - small as f64 * per_case
+        );
+    }
+}

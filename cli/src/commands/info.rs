@@ -17,7 +17,7 @@ pub const TCL_PROCS: &str = "proc ::pset {name value} { uplevel 1 [list set $nam
 pub const TCL_WRAPPERS: &str = r#"
 rename ::recv ::seisfe::recv
 proc ::recv args {
-    if {[llength $args] < 1} { return -code error -errorcode SEISFE "recv: missing varName (usage: recv <-pid pid|ANY> varName)" }
+    if {[llength $args] < 1} { return -code error -errorcode SEISFE "recv: missing varName (usage: recv <-pid pid/ANY> varName)" }
     set value [::seisfe::recv {*}[lrange $args 0 end-1]]
     uplevel 1 [list set [lindex $args end] $value]
 }
@@ -71,7 +71,7 @@ pub fn send(_s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     Ok(Reply::empty())
 }
 
-/// `recv -pid pid|ANY varName`: the next message of `send -pid` from `pid` (or any
+/// `recv -pid pid/ANY varName`: the next message of `send -pid` from `pid` (or any
 /// process); `recv varName` (not on process 0): process 0's broadcast. The Tcl wrapper of
 /// [`TCL_WRAPPERS`] sets `varName`; the command itself returns the message.
 pub fn recv(_s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {

@@ -420,7 +420,7 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "recv",
-        usage: "`-pid pid|ANY varName`: the next `send -pid` message; `varName`: process 0's broadcast",
+        usage: "`-pid pid/ANY varName`: the next `send -pid` message (from `pid`, or any process); `varName`: process 0's broadcast",
         not_yet: "",
         block: false,
         run: info::recv,

@@ -76,7 +76,8 @@ fn analyse(plan: &Plan, case: &Case, cx: &Context) -> Row {
     let (dt, npts, record_im) = match read(&record.path, plan.levels.intensity) {
         Ok(r) => r,
         Err(e) => {
-            let message = format!("record '{}': {e}", record.path.display());
+            // the reader's message names the file
+            let message = format!("record: {e}");
             return failed(plan, case, Status::Error, message);
         }
     };

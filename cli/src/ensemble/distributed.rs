@@ -1,7 +1,9 @@
 //! The cases over the ranks of an `mpirun` job (feature `mpi`): rank 0 hands out one case
 //! at a time to whichever worker asks (rank 1 .. N-1, each running its case in its own
-//! session), receives the row back, writes it and gives that worker the next case; a
-//! worker asks first with an empty message, and a case index < 0 dismisses it.
+//! session), receives the row back, gives that worker its next case and writes the row.
+//! Every message of a worker gets one reply, a case index (< 0: none left); a worker starts
+//! with [`AHEAD`] requests, so it always has its next case before it finishes one and never
+//! waits for the round trip to rank 0.
 //!
 //! A worker that dies takes the job down (Open MPI aborts the others and names the rank);
 //! the rows written up to then are whole, and `--resume` runs the cases left.
@@ -14,31 +16,35 @@ use mpi::traits::{Communicator, Destination, Source};
 
 /// Tag of the case indices rank 0 sends.
 const WORK: i32 = 21;
-/// Tag of the rows (and the first, empty, request) a worker sends.
+/// Tag of the rows (and the first, empty, requests) a worker sends.
 const ROW: i32 = 22;
+/// Requests a worker keeps in flight: the case it runs and the next one.
+pub const AHEAD: usize = 2;
 
 /// Rank 0: hands out `order` (indices into the plan's cases) to the workers and calls
-/// `sink` with each row; returns once every worker is dismissed.
+/// `sink` with each row (and whether more rows are already waiting, so that the file is
+/// synced once per batch); returns once every worker is dismissed. A worker gets its next
+/// case before its row is written, so the write is off its path.
 pub fn coordinate(
     comm: &SimpleCommunicator,
     plan: &Plan,
     order: &[usize],
-    sink: &mut dyn FnMut(Row),
+    sink: &mut dyn FnMut(Row, bool),
 ) -> Result<(), String> {
-    let mut active = comm.size() as usize - 1;
+    // each worker is answered "none left" AHEAD times before it stops sending
+    let mut active = (comm.size() as usize - 1) * AHEAD;
     let mut next = 0;
     let mut failure = None;
     while active > 0 {
         let (bytes, status) = comm.any_process().receive_vec_with_tag::<u8>(ROW);
         let from = status.source_rank();
-        if !bytes.is_empty() {
-            let parsed = String::from_utf8(bytes)
+        let parsed = (!bytes.is_empty()).then(|| {
+            String::from_utf8(bytes)
                 .map_err(|_| "not UTF-8".to_string())
-                .and_then(|l| Row::parse(l.trim_end(), plan));
-            match parsed {
-                Ok(row) => sink(row),
-                Err(e) => failure = Some(format!("rank {from} sent a bad row: {e}")),
-            }
+                .and_then(|l| Row::parse(l.trim_end(), plan))
+        });
+        if let Some(Err(e)) = &parsed {
+            failure = Some(format!("rank {from} sent a bad row: {e}"));
         }
         let index = match order.get(next) {
             Some(&i) if failure.is_none() => {
@@ -51,6 +57,10 @@ pub fn coordinate(
             }
         };
         comm.process_at_rank(from).send_with_tag(&index, WORK);
+        if let Some(Ok(row)) = parsed {
+            let more = comm.any_process().immediate_probe_with_tag(ROW).is_some();
+            sink(row, more);
+        }
     }
     failure.map_or(Ok(()), Err)
 }
@@ -60,13 +70,18 @@ pub fn work(comm: &SimpleCommunicator, plan: &Plan, cases: &[Case], cx: &Context
     let root = comm.process_at_rank(0);
     let collapse_column = has_collapse(plan);
     let ask: [u8; 0] = [];
-    root.send_with_tag(&ask[..], ROW);
-    loop {
+    for _ in 0..AHEAD {
+        root.send_with_tag(&ask[..], ROW);
+    }
+    // replies owed to this worker; after the first "none left" only dismissals follow
+    let mut owed = AHEAD;
+    while owed > 0 {
         let (index, _) = root.receive_with_tag::<i64>(WORK);
-        let Some(c) = usize::try_from(index).ok().and_then(|i| cases.get(i)) else {
-            break;
-        };
-        let row = case::run(plan, c, cx);
-        root.send_with_tag(row.line(collapse_column).as_bytes(), ROW);
+        owed -= 1;
+        if let Some(c) = usize::try_from(index).ok().and_then(|i| cases.get(i)) {
+            let row = case::run(plan, c, cx);
+            root.send_with_tag(row.line(collapse_column).as_bytes(), ROW);
+            owed += 1;
+        }
     }
 }

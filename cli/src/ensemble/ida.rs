@@ -7,8 +7,27 @@ use super::csv;
 use super::fragility;
 use super::plan::Plan;
 use super::results::{write_atomically, Row};
-use std::collections::BTreeMap;
+use std::collections::HashMap;
+use std::hash::Hash;
 use std::path::Path;
+
+/// `rows` grouped by `key`, the groups in the order of their first row.
+fn grouped<'a, K: Clone + Eq + Hash>(
+    rows: impl Iterator<Item = &'a Row>,
+    key: impl Fn(&Row) -> K,
+) -> Vec<(K, Vec<&'a Row>)> {
+    let mut at: HashMap<K, usize> = HashMap::new();
+    let mut groups: Vec<(K, Vec<&'a Row>)> = Vec::new();
+    for row in rows {
+        let k = key(row);
+        let i = *at.entry(k.clone()).or_insert_with(|| {
+            groups.push((k, Vec::new()));
+            groups.len() - 1
+        });
+        groups[i].1.push(row);
+    }
+    groups
+}
 
 /// Writes `ida.csv` (and `fragility.csv` when the plan asks) into `dir` from the rows in
 /// plan order; gives one line per fragility for the summary.
@@ -22,16 +41,10 @@ pub fn write(dir: &Path, plan: &Plan, rows: &[&Row]) -> Result<Vec<String>, Stri
         .position(|q| q.name == ida.edp)
         .ok_or_else(|| format!("ida.edp '{}' is not a quantity", ida.edp))?;
     let names = plan.param_names();
-    // curves keyed by (record, parameters), points sorted by intensity
-    let mut curves: BTreeMap<(String, Vec<String>), Vec<&Row>> = BTreeMap::new();
-    for row in rows {
-        if row.im.is_some() {
-            curves
-                .entry((row.record.clone(), row.params.clone()))
-                .or_default()
-                .push(row);
-        }
-    }
+    // curves of (record, parameters) in plan order, points sorted by intensity
+    let curves = grouped(rows.iter().filter(|r| r.im.is_some()).copied(), |r| {
+        (r.record.clone(), r.params.clone())
+    });
     let mut head = vec!["record".to_string()];
     head.extend(names.iter().map(|n| n.to_string()));
     head.extend([
@@ -41,9 +54,9 @@ pub fn write(dir: &Path, plan: &Plan, rows: &[&Row]) -> Result<Vec<String>, Stri
         "collapse".into(),
     ]);
     let mut text = csv::line(&head) + "\n";
-    for ((record, params), points) in &mut curves {
+    for ((record, params), mut points) in curves {
         points.sort_by(|a, b| a.im.partial_cmp(&b.im).unwrap_or(std::cmp::Ordering::Equal));
-        for p in points.iter() {
+        for p in points {
             let mut f = vec![record.clone()];
             f.extend(params.iter().cloned());
             f.push(p.im.map(|v| v.to_string()).unwrap_or_default());
@@ -60,12 +73,20 @@ pub fn write(dir: &Path, plan: &Plan, rows: &[&Row]) -> Result<Vec<String>, Stri
     if !ida.fragility {
         return Ok(Vec::new());
     }
-    let mut groups: BTreeMap<Vec<String>, Vec<(f64, bool)>> = BTreeMap::new();
-    for row in rows {
-        if let (Some(im), Some(c)) = (row.im, row.collapse) {
-            groups.entry(row.params.clone()).or_default().push((im, c));
-        }
-    }
+    let known = rows
+        .iter()
+        .filter(|r| r.im.is_some() && r.collapse.is_some())
+        .copied();
+    let groups: Vec<(Vec<String>, Vec<(f64, bool)>)> = grouped(known, |r| r.params.clone())
+        .into_iter()
+        .map(|(params, rows)| {
+            let data = rows
+                .iter()
+                .filter_map(|r| Some((r.im?, r.collapse?)))
+                .collect();
+            (params, data)
+        })
+        .collect();
     let mut head: Vec<String> = names.iter().map(|n| n.to_string()).collect();
     head.extend(
         [

@@ -64,8 +64,9 @@ pub struct Summary {
 }
 
 /// Runs the cases of an order (indices into the plan's cases), calling the sink with each
-/// row; with an empty order it only releases what it holds (the MPI workers).
-type Execute<'a> = dyn FnMut(&[usize], &mut dyn FnMut(Row)) -> Result<(), String> + 'a;
+/// row and whether more rows are already waiting; with an empty order it only releases
+/// what it holds (the MPI workers).
+type Execute<'a> = dyn FnMut(&[usize], &mut dyn FnMut(Row, bool)) -> Result<(), String> + 'a;
 
 /// Runs the study of `opts` with the components of `registry` (on every rank under
 /// mpirun: rank 0 writes the results, the others run cases).
@@ -89,7 +90,7 @@ pub fn run(registry: Arc<Registry>, opts: &Options) -> Result<Summary, String> {
                 distributed::work(comm, &plan, &plan.cases(), &cx);
                 return Ok(Summary::default());
             }
-            let mut execute = |order: &[usize], sink: &mut dyn FnMut(Row)| {
+            let mut execute = |order: &[usize], sink: &mut dyn FnMut(Row, bool)| {
                 distributed::coordinate(comm, &plan, order, sink)
             };
             return study(&plan, opts, &out, &mut execute);
@@ -105,7 +106,7 @@ pub fn run(registry: Arc<Registry>, opts: &Options) -> Result<Summary, String> {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
     });
     let cases = plan.cases();
-    let mut execute = |order: &[usize], sink: &mut dyn FnMut(Row)| {
+    let mut execute = |order: &[usize], sink: &mut dyn FnMut(Row, bool)| {
         runner::run_local(&plan, &cases, order, &cx, jobs, sink)
     };
     study(&plan, opts, &out, &mut execute)
@@ -125,7 +126,7 @@ fn study(
     let (mut results, order) = match prepare(plan, opts, out) {
         Ok(p) => p,
         Err(e) => {
-            execute(&[], &mut |_| {})?;
+            execute(&[], &mut |_, _| {})?;
             return Err(e);
         }
     };
@@ -133,9 +134,9 @@ fn study(
     let skipped = cases.len() - order.len();
     let mut progress = Progress::new(order.len(), opts.quiet);
     let mut write_error = None;
-    execute(&order, &mut |row: Row| {
+    execute(&order, &mut |row: Row, more: bool| {
         progress.finished(&row);
-        if let Err(e) = results.append(row) {
+        if let Err(e) = results.append(row, !more) {
             write_error.get_or_insert(e);
         }
     })?;

@@ -1,7 +1,8 @@
 //! `DIR/results.csv`: one row per case, appended as each case ends with one `write` of the
-//! complete line followed by `fsync` (a SIGKILL leaves whole rows and at most one partial
-//! last line, which `--resume` drops), and rewritten in plan order (temporary file, then
-//! rename) once every case has its row.
+//! complete line followed by `fsync` (once for the rows that arrived together: group
+//! commit); a SIGKILL leaves whole rows and at most one partial last line, which `--resume`
+//! drops. Once every case has its row the file is rewritten in plan order (temporary file,
+//! fsync, rename).
 
 use super::csv;
 use super::plan::Plan;
@@ -255,12 +256,13 @@ impl Results {
         })
     }
 
-    /// Appends `row` (one write of the whole line, then fsync).
-    pub fn append(&mut self, row: Row) -> Result<(), String> {
+    /// Appends `row`: one write of the whole line, then, with `sync`, fsync (the caller
+    /// syncs once after a batch of rows that arrived together: group commit).
+    pub fn append(&mut self, row: Row, sync: bool) -> Result<(), String> {
         let line = row.line(self.collapse_column);
         self.file
             .write_all(line.as_bytes())
-            .and_then(|()| self.file.sync_data())
+            .and_then(|()| if sync { self.file.sync_data() } else { Ok(()) })
             .map_err(|e| format!("cannot write {}: {e}", self.path.display()))?;
         self.rows.insert(row.case.clone(), row);
         Ok(())

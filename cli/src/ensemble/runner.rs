@@ -13,14 +13,14 @@ use std::sync::mpsc;
 const STACK: usize = 32 << 20;
 
 /// Runs the cases `order` (indices into `cases`) on `jobs` threads, calling `sink` with
-/// each row on this thread as it ends.
+/// each row on this thread as it ends (and whether more rows are already waiting).
 pub fn run_local(
     plan: &Plan,
     cases: &[Case],
     order: &[usize],
     cx: &Context,
     jobs: usize,
-    sink: &mut dyn FnMut(Row),
+    sink: &mut dyn FnMut(Row, bool),
 ) -> Result<(), String> {
     let next = AtomicUsize::new(0);
     let (tx, rx) = mpsc::channel::<Row>();
@@ -40,8 +40,14 @@ pub fn run_local(
                 .map_err(|e| format!("cannot start a worker thread: {e}"))?;
         }
         drop(tx);
-        for row in rx {
-            sink(row);
+        while let Ok(row) = rx.recv() {
+            // the rows already waiting go with this one, synced once
+            let mut batch = vec![row];
+            batch.extend(rx.try_iter());
+            let n = batch.len();
+            for (k, row) in batch.into_iter().enumerate() {
+                sink(row, k + 1 < n);
+            }
         }
         Ok(())
     })
