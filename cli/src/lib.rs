@@ -7,7 +7,8 @@
 //! [`seisfe::kernel::Domain`] and analyses it. See `README.md` for the compatibility table.
 //!
 //! The `seisfe` binary: `seisfe run model.tcl [--out DIR]`, `seisfe check model.tcl`,
-//! `seisfe compatibility`, `seisfe motions info FILE`, `seisfe validate list|run ...`; a
+//! `seisfe compatibility`, `seisfe motions info FILE`, `seisfe ensemble PLAN.toml --out DIR`
+//! (studies, see [`ensemble`]; over MPI ranks under mpirun with the feature `mpi`); a
 //! downstream binary runs the same CLI with its own components registered through
 //! [`main_with`]. Exit codes: 0 ok, 1 analysis
 //! failed, 2 bad input.

@@ -18,6 +18,8 @@ use mpi::traits::{Communicator, Destination, Source};
 const WORK: i32 = 21;
 /// Tag of the rows (and the first, empty, requests) a worker sends.
 const ROW: i32 = 22;
+/// Rank 0's sleep between two polls for a worker's message.
+const POLL: std::time::Duration = std::time::Duration::from_micros(200);
 /// Requests a worker keeps in flight: the case it runs and the next one.
 pub const AHEAD: usize = 2;
 
@@ -36,7 +38,7 @@ pub fn coordinate(
     let mut next = 0;
     let mut failure = None;
     while active > 0 {
-        let (bytes, status) = comm.any_process().receive_vec_with_tag::<u8>(ROW);
+        let (bytes, status) = next_message(comm);
         let from = status.source_rank();
         let parsed = (!bytes.is_empty()).then(|| {
             String::from_utf8(bytes)
@@ -63,6 +65,20 @@ pub fn coordinate(
         }
     }
     failure.map_or(Ok(()), Err)
+}
+
+/// The next message of any worker. Rank 0 polls and sleeps [`POLL`] between polls instead
+/// of blocking in `MPI_Recv`, whose busy wait would take a core from the workers when rank 0
+/// shares a node with them; the latency it adds is hidden by the case a worker has ahead.
+fn next_message(comm: &SimpleCommunicator) -> (Vec<u8>, mpi::point_to_point::Status) {
+    loop {
+        if let Some(status) = comm.any_process().immediate_probe_with_tag(ROW) {
+            return comm
+                .process_at_rank(status.source_rank())
+                .receive_vec_with_tag::<u8>(ROW);
+        }
+        std::thread::sleep(POLL);
+    }
 }
 
 /// A worker rank: asks rank 0 for cases and runs them until dismissed.
