@@ -17,6 +17,13 @@ pub fn under_launcher() -> bool {
         .any(|v| std::env::var_os(v).is_some())
 }
 
+/// The number of processes the launcher started, from its variables (`None` outside one).
+pub fn launcher_size() -> Option<usize> {
+    ["OMPI_COMM_WORLD_SIZE", "PMI_SIZE"]
+        .iter()
+        .find_map(|v| std::env::var(v).ok()?.parse().ok())
+}
+
 /// Where a received message may come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Source {

@@ -33,7 +33,7 @@ fn csv_rows(path: &Path) -> Vec<Vec<String>> {
     std::fs::read_to_string(path)
         .expect("csv file")
         .lines()
-        .map(|l| split(l))
+        .map(split)
         .collect()
 }
 
@@ -322,6 +322,10 @@ fn example_ida_one_process_and_mpirun_3_give_the_same_rows() {
         eprintln!("skipped: mpirun not on PATH (the one-process run passed)");
         return;
     };
+    if !cfg!(feature = "mpi") {
+        eprintln!("skipped: built without the feature mpi (the one-process run passed)");
+        return;
+    }
     let three = dir.join("three");
     let o = Command::new(mpirun)
         .args([
@@ -426,7 +430,7 @@ fn overhead_per_case() {
     let dir = common::scratch("ensemble-overhead");
     let (small, large) = (50, 1000);
     let mut setups = vec![(0, "one process, one thread")];
-    if mpirun().is_some() {
+    if mpirun().is_some() && cfg!(feature = "mpi") {
         setups.push((1, "mpirun -n 2 (one worker)"));
     }
     // rank 0's own work per row: parse the worker's line, append it (with and without its

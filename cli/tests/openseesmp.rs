@@ -107,6 +107,10 @@ fn split_script_gives_the_same_files_on_two_ranks() {
         eprintln!("skipped: mpirun not on PATH (the one-process run passed)");
         return;
     };
+    if !cfg!(feature = "mpi") {
+        eprintln!("skipped: built without the feature mpi (the one-process run passed)");
+        return;
+    }
     let two = common::scratch("mp-two");
     std::fs::write(two.join("model.tcl"), SCRIPT).unwrap();
     let o = Command::new(mpirun)

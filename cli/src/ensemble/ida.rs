@@ -77,16 +77,7 @@ pub fn write(dir: &Path, plan: &Plan, rows: &[&Row]) -> Result<Vec<String>, Stri
         .iter()
         .filter(|r| r.im.is_some() && r.collapse.is_some())
         .copied();
-    let groups: Vec<(Vec<String>, Vec<(f64, bool)>)> = grouped(known, |r| r.params.clone())
-        .into_iter()
-        .map(|(params, rows)| {
-            let data = rows
-                .iter()
-                .filter_map(|r| Some((r.im?, r.collapse?)))
-                .collect();
-            (params, data)
-        })
-        .collect();
+    let groups = grouped(known, |r| r.params.clone());
     let mut head: Vec<String> = names.iter().map(|n| n.to_string()).collect();
     head.extend(
         [
@@ -101,7 +92,11 @@ pub fn write(dir: &Path, plan: &Plan, rows: &[&Row]) -> Result<Vec<String>, Stri
     );
     let mut text = csv::line(&head) + "\n";
     let mut summary = Vec::new();
-    for (params, data) in &groups {
+    for (params, rows) in &groups {
+        let data: Vec<(f64, bool)> = rows
+            .iter()
+            .filter_map(|r| Some((r.im?, r.collapse?)))
+            .collect();
         let collapses = data.iter().filter(|d| d.1).count();
         let label: Vec<String> = names
             .iter()
@@ -109,7 +104,7 @@ pub fn write(dir: &Path, plan: &Plan, rows: &[&Row]) -> Result<Vec<String>, Stri
             .map(|(n, v)| format!("{n}={v}"))
             .collect();
         let mut f = params.clone();
-        match fragility::fit(data) {
+        match fragility::fit(&data) {
             Ok(fit) => {
                 f.extend([
                     fit.theta.to_string(),

@@ -96,6 +96,15 @@ pub fn run(registry: Arc<Registry>, opts: &Options) -> Result<Summary, String> {
             return study(&plan, opts, &out, &mut execute);
         }
     }
+    #[cfg(not(feature = "mpi"))]
+    if crate::parallel::launcher_size().is_some_and(|n| n > 1) {
+        return Err(
+            "started by mpirun with several processes, but this seisfe was built without the \
+             feature `mpi`: every process would run the whole study into the same folder; \
+             run it without mpirun (it uses every core), or build it with the feature"
+                .into(),
+        );
+    }
     let plan = Plan::load(&opts.plan, &opts.sets)?;
     let cx = Context {
         registry,
