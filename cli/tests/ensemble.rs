@@ -478,3 +478,81 @@ fn overhead_per_case() {
         );
     }
 }
+
+/// The process ids of the running ranks whose command line names `out` and whose
+/// environment says they are MPI rank `rank` (Linux /proc).
+fn rank_pids(out: &Path, rank: usize) -> Vec<u32> {
+    let want = format!("OMPI_COMM_WORLD_RANK={rank}");
+    let out = out.display().to_string();
+    std::fs::read_dir("/proc")
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| e.file_name().to_str()?.parse::<u32>().ok())
+        .filter(|pid| {
+            let read = |f: &str| std::fs::read(format!("/proc/{pid}/{f}")).unwrap_or_default();
+            let cmdline = String::from_utf8_lossy(&read("cmdline")).into_owned();
+            let environ = read("environ");
+            cmdline.contains(&out)
+                && !cmdline.contains("mpirun")
+                && environ.split(|b| *b == 0).any(|v| v == want.as_bytes())
+        })
+        .collect()
+}
+
+#[test]
+fn a_killed_rank_is_reported_and_its_cases_resumed() {
+    let Some(mpirun) = mpirun() else {
+        eprintln!("skipped: mpirun not on PATH");
+        return;
+    };
+    if !cfg!(feature = "mpi") || !Path::new("/proc/self/environ").exists() {
+        eprintln!("skipped: built without the feature mpi, or no /proc");
+        return;
+    }
+    let dir = common::scratch("ensemble-rank-death");
+    let good = dir.join("step.AT2");
+    write_at2(&good, &[0.1; 1500], 0.01);
+    let levels: Vec<f64> = (1..=40).map(|k| 0.05 * k as f64).collect();
+    let plan = sdof_plan(&dir, &[good], &levels, &[0]);
+    let out = dir.join("study");
+    let job = Command::new(&mpirun)
+        .args([
+            "--allow-run-as-root",
+            "--oversubscribe",
+            "-n",
+            "3",
+            BIN,
+            "ensemble",
+        ])
+        .arg(&plan)
+        .arg("--quiet")
+        .arg("--out")
+        .arg(&out)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let results = out.join("results.csv");
+    let rows_now = || std::fs::read_to_string(&results).map_or(0, |t| t.lines().count());
+    let start = Instant::now();
+    while rows_now() < 1 + 5 && start.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let victims = rank_pids(&out, 2);
+    assert_eq!(victims.len(), 1, "rank 2's process");
+    Command::new("kill")
+        .args(["-9", &victims[0].to_string()])
+        .status()
+        .unwrap();
+    let o = job.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(stderr.contains("rank 2"), "mpirun names the rank: {stderr}");
+    assert!(rows_now() - 1 < 40, "the job ended before the kill");
+    let o = ensemble(&[plan.to_str().unwrap(), "--quiet", "--resume"], &out);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    let rows = csv_rows(&results);
+    let case = column(&rows[0], "case");
+    let ids: BTreeSet<&String> = rows[1..].iter().map(|r| &r[case]).collect();
+    assert_eq!((rows.len() - 1, ids.len()), (40, 40), "every case once");
+}
