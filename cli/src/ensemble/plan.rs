@@ -262,7 +262,7 @@ impl Plan {
                 return Err("ida.fragility needs ida.collapse_limit".into());
             }
         }
-        Ok(Plan {
+        let plan = Plan {
             script,
             vars: vars.into_iter().collect(),
             records,
@@ -271,7 +271,16 @@ impl Plan {
             quantities: file.quantities,
             ida: file.ida,
             output: file.output,
-        })
+        };
+        let mut ids = std::collections::BTreeSet::new();
+        if let Some(c) = plan.cases().into_iter().find(|c| !ids.insert(c.id.clone())) {
+            return Err(format!(
+                "two cases have the id '{}' (two records with the same file name, or a \
+                 repeated level or parameter value)",
+                c.id
+            ));
+        }
+        Ok(plan)
     }
 
     /// The level values (factors or targets).
