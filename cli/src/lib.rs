@@ -7,7 +7,8 @@
 //! [`seisfe::kernel::Domain`] and analyses it. See `README.md` for the compatibility table.
 //!
 //! The `seisfe` binary: `seisfe run model.tcl [--out DIR]`, `seisfe check model.tcl`,
-//! `seisfe compatibility`, `seisfe motions info FILE`, `seisfe validate list|run ...`; a
+//! `seisfe compatibility`, `seisfe motions info FILE`, `seisfe ensemble PLAN.toml --out DIR`
+//! (studies, see [`ensemble`]; over MPI ranks under mpirun with the feature `mpi`); a
 //! downstream binary runs the same CLI with its own components registered through
 //! [`main_with`]. Exit codes: 0 ok, 1 analysis
 //! failed, 2 bad input.
@@ -17,9 +18,11 @@ mod app;
 mod build_context;
 pub mod check;
 pub mod commands;
+pub mod ensemble;
 pub mod error;
 pub mod motion_info;
 pub mod native;
+pub mod parallel;
 pub mod recording;
 pub mod session;
 pub mod tcl;
@@ -31,4 +34,4 @@ pub use error::CliError;
 pub use seisfe_registry::args;
 pub use seisfe_registry::Registry;
 pub use session::{Reply, RunMode, Session};
-pub use tcl_front::{run_script, Ending, Outcome};
+pub use tcl_front::{run_script, run_script_with, Ending, Outcome};
