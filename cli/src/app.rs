@@ -3,7 +3,8 @@
 //! name from scripts).
 
 use crate::commands::table::COMMANDS;
-use crate::{check, motion_info, native, run_script, Ending, RunMode};
+use crate::checkpoint::Checkpointing;
+use crate::{check, motion_info, native, run_script_with, Ending, RunMode};
 use clap::{Parser, Subcommand};
 use seisfe_registry::{compatibility_markdown, Registry};
 use std::path::{Path, PathBuf};
@@ -34,6 +35,16 @@ enum Command {
         /// No progress lines on stderr.
         #[arg(long)]
         quiet: bool,
+        /// Writes a checkpoint (the state to resume from) to this file.
+        #[arg(long, value_name = "FILE")]
+        checkpoint: Option<PathBuf>,
+        /// Committed steps between checkpoints.
+        #[arg(long, value_name = "N", default_value_t = 100, requires = "checkpoint")]
+        checkpoint_every: usize,
+        /// Resumes from this checkpoint: runs the script again, skipping the analysis up
+        /// to the checkpoint's step, and goes on from there.
+        #[arg(long, value_name = "FILE")]
+        resume: Option<PathBuf>,
     },
     /// Builds the model of a script or model file without analysing it and reports problems.
     Check {
@@ -73,12 +84,35 @@ fn absolute(p: &Path) -> PathBuf {
         .unwrap_or_else(|_| p.to_path_buf())
 }
 
+/// `--checkpoint FILE --checkpoint-every N` and `--resume FILE` of `seisfe run`.
+#[derive(Default)]
+struct CheckpointArgs {
+    write: Option<(PathBuf, usize)>,
+    resume: Option<PathBuf>,
+}
+
+impl CheckpointArgs {
+    fn checkpointing(self) -> Result<Option<Checkpointing>, String> {
+        let ck = match (self.write, &self.resume) {
+            (None, None) => return Ok(None),
+            (Some((path, every)), _) => Checkpointing::writing(path, every),
+            (None, Some(_)) => Ok(Checkpointing::default()),
+        };
+        let ck = match &self.resume {
+            Some(path) => ck.and_then(|c| c.resume_from(path)),
+            None => ck,
+        };
+        ck.map(Some).map_err(|e| e.to_string())
+    }
+}
+
 fn run(
     registry: &Arc<Registry>,
     script: &Path,
     out: Option<PathBuf>,
     check_only: bool,
     quiet: bool,
+    checkpoint: CheckpointArgs,
 ) -> ExitCode {
     let out_dir = absolute(&out.unwrap_or_else(|| PathBuf::from(".")));
     if let Err(e) = std::fs::create_dir_all(&out_dir) {
@@ -96,10 +130,17 @@ fn run(
         registry: registry.clone(),
     };
     let start = Instant::now();
-    let outcome = if native::is_native(script) {
-        native::run_native(script, mode)
-    } else {
-        run_script(script, mode)
+    let checkpoint = match checkpoint.checkpointing() {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let outcome = match (native::is_native(script), checkpoint) {
+        (true, None) => native::run_native(script, mode),
+        (true, Some(_)) => Err("--checkpoint and --resume need a Tcl script".into()),
+        (false, c) => run_script_with(script, mode, c),
     };
     let outcome = match outcome {
         Ok(o) => o,
@@ -109,8 +150,16 @@ fn run(
         }
     };
     let mut session = outcome.session;
+    let unfinished = session.checkpoint.as_ref().and_then(|c| c.unfinished());
     let closed = session.close_recorders();
-    let code = match (&outcome.ending, closed) {
+    let ending = match unfinished {
+        Some(message) => Ending::Error {
+            message: format!("--resume: {message}"),
+            line: None,
+        },
+        None => outcome.ending,
+    };
+    let code = match (&ending, closed) {
         (Ending::Error { message, line }, _) => {
             match line {
                 Some(l) => eprintln!("error: {}:{l}: {message}", script.display()),
@@ -126,6 +175,16 @@ fn run(
         (Ending::Completed, _) if session.stats.last_failed => 1,
         (Ending::Completed, _) => 0,
     };
+    if let Some(w) = session.checkpoint.as_ref().map(|c| c.written) {
+        if w.count > 0 {
+            eprintln!(
+                "checkpoints: {} written, {} bytes each, {:.2} ms per checkpoint",
+                w.count,
+                w.bytes,
+                1e3 * w.seconds / w.count as f64
+            );
+        }
+    }
     let st = &session.stats;
     if check_only {
         for f in check::findings(&session) {
@@ -162,8 +221,28 @@ pub fn main_with(registry: Registry) -> ExitCode {
         }
     };
     match cli.command {
-        Command::Run { script, out, quiet } => run(&registry, &script, out, false, quiet),
-        Command::Check { script } => run(&registry, &script, None, true, true),
+        Command::Run {
+            script,
+            out,
+            quiet,
+            checkpoint,
+            checkpoint_every,
+            resume,
+        } => {
+            let ck = CheckpointArgs {
+                write: checkpoint.map(|p| (absolute(&p), checkpoint_every)),
+                resume: resume.map(|p| absolute(&p)),
+            };
+            run(&registry, &script, out, false, quiet, ck)
+        }
+        Command::Check { script } => run(
+            &registry,
+            &script,
+            None,
+            true,
+            true,
+            CheckpointArgs::default(),
+        ),
         Command::Compatibility => {
             print!("{}", compatibility_markdown(&COMMANDS, &registry));
             ExitCode::SUCCESS

@@ -16,6 +16,7 @@
 mod app;
 mod build_context;
 pub mod check;
+pub mod checkpoint;
 pub mod commands;
 pub mod error;
 pub mod motion_info;
@@ -31,4 +32,4 @@ pub use error::CliError;
 pub use seisfe_registry::args;
 pub use seisfe_registry::Registry;
 pub use session::{Reply, RunMode, Session};
-pub use tcl_front::{run_script, Ending, Outcome};
+pub use tcl_front::{run_script, run_script_with, Ending, Outcome};

@@ -47,7 +47,7 @@ pub struct PendingPattern {
 }
 
 /// Counters for the end-of-run summary.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RunStats {
     /// `analyze` calls.
     pub analyze_calls: usize,
@@ -112,6 +112,8 @@ pub struct Session {
     pub stats: RunStats,
     /// The commands carried out, when recording (`seisfe convert`).
     pub recording: Option<Recording>,
+    /// Checkpoints written or resumed from (`seisfe run --checkpoint` / `--resume`).
+    pub checkpoint: Option<crate::checkpoint::Checkpointing>,
     notes: BTreeSet<String>,
 }
 
@@ -136,6 +138,7 @@ impl Session {
             recorders: Vec::new(),
             strategy: analysis::Strategy::default(),
             stats: RunStats::default(),
+            checkpoint: None,
             notes: BTreeSet::new(),
         }
     }
@@ -171,16 +174,26 @@ impl Session {
         let mode = self.mode.clone();
         let notes = std::mem::take(&mut self.notes);
         let recording = self.recording.take();
+        let checkpoint = self.checkpoint.take();
         *self = Session::new(mode);
         self.notes = notes;
         self.recording = recording;
+        self.checkpoint = checkpoint;
         Ok(())
     }
 
     /// Writes the recorders that keep their output to the end (envelopes) and drops them.
     pub fn close_recorders(&mut self) -> Result<(), CliError> {
+        // fast-forwarding to a checkpoint, the files already hold what the closed
+        // recorders wrote
+        let keep = self
+            .checkpoint
+            .as_ref()
+            .is_some_and(|c| c.fast_forwarding());
         for r in self.recorders.drain(..) {
-            r.close()?;
+            if !keep {
+                r.close()?;
+            }
         }
         Ok(())
     }
@@ -215,6 +228,18 @@ impl Session {
     /// Runs one OpenSees command of [`COMMANDS`] (and records it when recording);
     /// [`END_BODY`] closes the open block.
     pub fn dispatch(&mut self, name: &str, words: Vec<String>) -> Result<Reply, CliError> {
+        if self.checkpoint.is_some() {
+            return crate::checkpoint::dispatch(self, name, words);
+        }
+        self.dispatch_plain(name, words)
+    }
+
+    /// [`Session::dispatch`] without checkpoints.
+    pub(crate) fn dispatch_plain(
+        &mut self,
+        name: &str,
+        words: Vec<String>,
+    ) -> Result<Reply, CliError> {
         let Some(_) = self.recording else {
             return self.run_command(name, words);
         };

@@ -126,12 +126,23 @@ fn error_line(info: &str) -> Option<usize> {
 /// Runs the OpenSees script at `path` (the working directory becomes the script's folder,
 /// so data files are found as OpenSees finds them when run there).
 pub fn run_script(path: &Path, mode: RunMode) -> Result<Outcome, String> {
+    run_script_with(path, mode, None)
+}
+
+/// [`run_script`] writing checkpoints or resuming from one ([`crate::checkpoint`]).
+pub fn run_script_with(
+    path: &Path,
+    mode: RunMode,
+    checkpoint: Option<crate::checkpoint::Checkpointing>,
+) -> Result<Outcome, String> {
     let script = path
         .canonicalize()
         .map_err(|e| format!("cannot open '{}': {e}", path.display()))?;
     let dir = script.parent().map(Path::to_path_buf).unwrap_or_default();
     let interp = Interp::new().map_err(|e| format!("cannot start Tcl: {e}"))?;
-    let session = Rc::new(RefCell::new(Session::new(mode.clone())));
+    let mut session = Session::new(mode.clone());
+    session.checkpoint = checkpoint;
+    let session = Rc::new(RefCell::new(session));
     register(&interp, session.clone())?;
     // the paths travel as variable values, never through Tcl's parser, so any character
     // (spaces, braces, brackets, `$`) is safe

@@ -1,6 +1,7 @@
 //! The zero-length impact rocking element (Section 4.3.3): a Gaussian impact force on the
 //! rocking rotation, active while a rocking body passes through `θ = 0`.
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, non_negative, positive, trial_slice, two_nodes};
 use faer::MatMut;
 use seisfe_kernel::{Element, ElementError, ElementTrial, NodeIdx, Response};
@@ -38,7 +39,7 @@ pub struct ImpactRockingParams {
 }
 
 /// An activated impact: the constants fixed at activation (Eq. 4.32-4.34).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ImpactPhase {
     /// Amplitude `E_ini (1 - r²) / (2 b n √π)` of the force on the pivot displacement.
     pub amplitude: f64,
@@ -252,6 +253,14 @@ impl ZeroLengthImpactRocking {
 }
 
 impl Element for ZeroLengthImpactRocking {
+    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        w.put(&(self.theta, self.omega, self.force, self.k, self.active, self.committed))?;
+        Ok(())
+    }
+    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        (self.theta, self.omega, self.force, self.k, self.active, self.committed) = r.get()?;
+        Ok(())
+    }
     fn type_name(&self) -> &'static str {
         NAME
     }

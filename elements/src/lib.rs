@@ -49,6 +49,7 @@ pub mod elastic_beam;
 pub mod impact_rocking;
 mod line_mass;
 mod matrix;
+mod state;
 pub mod springs;
 pub mod timoshenko_beam;
 pub mod transform;

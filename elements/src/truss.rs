@@ -201,6 +201,32 @@ fn name(g: TrussGeometry) -> &'static str {
 }
 
 impl Element for Truss {
+    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.material.save_state(w)?;
+        for v in [&self.du, &self.dv, &self.n] {
+            w.put(v.as_slice())?;
+        }
+        w.put(&(self.ln, self.force))?;
+        let c = &self.committed;
+        for v in [&c.du, &c.dv, &c.n] {
+            w.put(v.as_slice())?;
+        }
+        w.put(&(c.ln, c.force))?;
+        Ok(())
+    }
+    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.material.restore_state(r)?;
+        for v in [&mut self.du, &mut self.dv, &mut self.n] {
+            r.get_into(v.as_mut_slice())?;
+        }
+        (self.ln, self.force) = r.get()?;
+        let c = &mut self.committed;
+        for v in [&mut c.du, &mut c.dv, &mut c.n] {
+            r.get_into(v.as_mut_slice())?;
+        }
+        (c.ln, c.force) = r.get()?;
+        Ok(())
+    }
     fn rayleigh_damping(&self) -> bool {
         self.rayleigh
     }

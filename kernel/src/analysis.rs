@@ -12,6 +12,9 @@ use crate::rayleigh::Rayleigh;
 use crate::recorder::Recorder;
 use crate::tags::NodeTag;
 
+mod checkpoint;
+pub use checkpoint::AnalysisState;
+
 /// What to do when a step fails to converge.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FallbackPolicy {

@@ -105,6 +105,14 @@ fn zero(m: &mut Mat<f64>) {
     m.fill(0.0);
 }
 
+/// Keeps the element's committed tangent for `rayleigh ... betaKcomm`.
+fn keep_committed_tangent(w: &mut ElementWork, e: &dyn Element) {
+    let n = w.dofs.len();
+    let kc = w.k_comm.get_or_insert_with(|| Mat::zeros(n, n));
+    zero(kc);
+    e.tangent(kc.as_mut());
+}
+
 /// The Rayleigh coefficients that act on one element: the domain's, or none.
 fn element_rayleigh(domain: Rayleigh, applies: bool) -> Rayleigh {
     if applies {
@@ -597,10 +605,7 @@ impl Assembler {
                 });
             }
             if keep_committed && w.rayleigh {
-                let n = w.dofs.len();
-                let kc = w.k_comm.get_or_insert_with(|| Mat::zeros(n, n));
-                zero(kc);
-                e.tangent(kc.as_mut());
+                keep_committed_tangent(w, e.as_ref());
             }
         }
         domain.disp.copy_from_slice(&self.u);
@@ -612,6 +617,20 @@ impl Assembler {
         self.u_committed.copy_from_slice(&self.u);
         domain.time = time;
         Ok(())
+    }
+
+    /// After the domain's elements were restored from a checkpoint
+    /// ([`Domain::restore_state`]): the committed tangents that `rayleigh ... betaKcomm`
+    /// uses, as [`Assembler::commit`] left them.
+    pub fn restore_committed(&mut self, domain: &Domain) {
+        if domain.rayleigh.is_some_and(|r| r.beta_k_comm != 0.0) {
+            for (e, w) in domain.elements.iter().zip(&mut self.work) {
+                if w.rayleigh {
+                    keep_committed_tangent(w, e.as_ref());
+                }
+            }
+        }
+        self.u_committed.copy_from_slice(domain.displacements());
     }
 
     /// Reverts every element to its committed state.

@@ -5,7 +5,7 @@ use crate::assembler::TangentCoefficients;
 use crate::error::AnalysisError;
 
 /// State of the unknowns (equation space) during a step.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct StepState {
     /// Trial displacement at the end of the step.
     pub u: Vec<f64>,
@@ -140,4 +140,20 @@ pub trait Integrator: Send {
     ) -> Result<(), AnalysisError>;
     /// Called once the step has converged, before the state is committed.
     fn commit(&mut self, _st: &StepState, _ops: &mut dyn SystemOps) {}
+    /// Writes the history this component needs to go on (its trial and committed state)
+    /// for a checkpoint ([`crate::snapshot`]). The default refuses, naming the component.
+    fn save_state(
+        &self,
+        _w: &mut crate::snapshot::StateWriter,
+    ) -> Result<(), crate::snapshot::StateError> {
+        Err(crate::snapshot::unsupported(self.name()))
+    }
+    /// Reads back what [`Integrator::save_state`] wrote into a component built with the same
+    /// parameters; it then responds bit for bit as the saved one. The default refuses.
+    fn restore_state(
+        &mut self,
+        _r: &mut crate::snapshot::StateReader<'_>,
+    ) -> Result<(), crate::snapshot::StateError> {
+        Err(crate::snapshot::unsupported(self.name()))
+    }
 }

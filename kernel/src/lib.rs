@@ -38,6 +38,7 @@ pub mod assembler;
 pub mod constraint;
 pub mod dof_map;
 pub mod domain;
+pub mod domain_state;
 pub mod eigen;
 pub mod element;
 pub mod error;
@@ -52,6 +53,7 @@ pub mod rayleigh;
 pub mod recorder;
 pub mod response;
 pub mod setup;
+pub mod snapshot;
 pub mod tags;
 pub mod time_series;
 
@@ -63,6 +65,7 @@ pub use analysis::{
 pub use assembler::{Assembler, TangentCoefficients};
 pub use constraint::{MpConstraint, SpKind};
 pub use domain::Domain;
+pub use domain_state::DomainState;
 pub use eigen::{EigenAnalysis, Modes};
 pub use element::{Element, ElementError, ElementTrial};
 pub use error::{AnalysisError, ModelError};

@@ -90,6 +90,22 @@ pub trait UniaxialMaterial: Send + Sync + dyn_clone::DynClone + std::fmt::Debug 
     fn revert(&mut self);
     /// Returns to the virgin state.
     fn revert_to_start(&mut self);
+    /// Writes the history this component needs to go on (its trial and committed state)
+    /// for a checkpoint ([`crate::snapshot`]). The default refuses, naming the component.
+    fn save_state(
+        &self,
+        _w: &mut crate::snapshot::StateWriter,
+    ) -> Result<(), crate::snapshot::StateError> {
+        Err(crate::snapshot::unsupported(self.type_name()))
+    }
+    /// Reads back what [`UniaxialMaterial::save_state`] wrote into a component built with the same
+    /// parameters; it then responds bit for bit as the saved one. The default refuses.
+    fn restore_state(
+        &mut self,
+        _r: &mut crate::snapshot::StateReader<'_>,
+    ) -> Result<(), crate::snapshot::StateError> {
+        Err(crate::snapshot::unsupported(self.type_name()))
+    }
 }
 
 dyn_clone::clone_trait_object!(UniaxialMaterial);
@@ -140,6 +156,22 @@ pub trait Section: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     /// Answers a recorder query (e.g. a fiber's stress and strain); `None` if unknown.
     fn response(&self, _query: &Response) -> Option<Vec<f64>> {
         None
+    }
+    /// Writes the history this component needs to go on (its trial and committed state)
+    /// for a checkpoint ([`crate::snapshot`]). The default refuses, naming the component.
+    fn save_state(
+        &self,
+        _w: &mut crate::snapshot::StateWriter,
+    ) -> Result<(), crate::snapshot::StateError> {
+        Err(crate::snapshot::unsupported(self.type_name()))
+    }
+    /// Reads back what [`Section::save_state`] wrote into a component built with the same
+    /// parameters; it then responds bit for bit as the saved one. The default refuses.
+    fn restore_state(
+        &mut self,
+        _r: &mut crate::snapshot::StateReader<'_>,
+    ) -> Result<(), crate::snapshot::StateError> {
+        Err(crate::snapshot::unsupported(self.type_name()))
     }
 }
 

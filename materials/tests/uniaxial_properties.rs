@@ -536,3 +536,84 @@ proptest! {
         }
     }
 }
+
+/// The material's history written by `save_state` and read back into `into`.
+fn transfer(from: &dyn UniaxialMaterial, into: &mut dyn UniaxialMaterial) {
+    let mut w = seisfe_kernel::snapshot::StateWriter::new();
+    from.save_state(&mut w).unwrap();
+    let bytes = w.into_bytes();
+    let mut r = seisfe_kernel::snapshot::StateReader::new(&bytes, from.type_name());
+    into.restore_state(&mut r).unwrap();
+    r.finish().unwrap();
+}
+
+/// Bits of the trial response, so that `-0.0` and `0.0` (and NaN payloads) differ.
+fn bits(m: &dyn UniaxialMaterial) -> [u64; 4] {
+    [m.strain(), m.stress(), m.tangent(), m.rate_tangent()].map(f64::to_bits)
+}
+
+proptest! {
+    /// A checkpoint of every material: a virgin copy given the saved history (after a
+    /// committed step and after an uncommitted trial) then answers every later trial and
+    /// commit bit for bit as the original.
+    #[test]
+    fn restored_state_continues_bit_for_bit(
+        history in prop::collection::vec(-4.0f64..4.0, 1..8),
+        trial in -4.0f64..4.0,
+        after in prop::collection::vec(-4.0f64..4.0, 1..8),
+        rate in -1.0f64..1.0,
+    ) {
+        for (mut c, virgin) in cases().into_iter().zip(cases()) {
+            let m = c.material.as_mut();
+            drive(m, &history, c.strain, rate);
+            let mut copy = virgin.material;
+            // an uncommitted trial is kept too (the state at any point, not only at commits)
+            m.set_trial(trial * c.strain, rate).unwrap();
+            transfer(m, copy.as_mut());
+            prop_assert_eq!(bits(copy.as_ref()), bits(m), "{} restored", c.name);
+            for &e in &after {
+                let (a, b) = (m.set_trial(e * c.strain, -rate), copy.set_trial(e * c.strain, -rate));
+                prop_assert_eq!(a.is_ok(), b.is_ok(), "{}", c.name);
+                prop_assert_eq!(bits(copy.as_ref()), bits(m), "{} trial {}", c.name, e);
+                m.commit();
+                copy.commit();
+            }
+            m.revert();
+            copy.revert();
+            prop_assert_eq!(bits(copy.as_ref()), bits(m), "{} revert", c.name);
+        }
+    }
+}
+
+/// A material outside the library that does not implement checkpoints is refused by name.
+#[test]
+fn a_material_without_state_support_refuses() {
+    #[derive(Clone, Debug)]
+    struct Plain;
+    impl UniaxialMaterial for Plain {
+        fn type_name(&self) -> &'static str {
+            "PlainTestMaterial"
+        }
+        fn set_trial(&mut self, _: f64, _: f64) -> Result<(), seisfe_kernel::MaterialError> {
+            Ok(())
+        }
+        fn strain(&self) -> f64 {
+            0.0
+        }
+        fn stress(&self) -> f64 {
+            0.0
+        }
+        fn tangent(&self) -> f64 {
+            1.0
+        }
+        fn initial_tangent(&self) -> f64 {
+            1.0
+        }
+        fn commit(&mut self) {}
+        fn revert(&mut self) {}
+        fn revert_to_start(&mut self) {}
+    }
+    let mut w = seisfe_kernel::snapshot::StateWriter::new();
+    let e = Plain.save_state(&mut w).unwrap_err();
+    assert!(e.to_string().contains("PlainTestMaterial"), "{e}");
+}

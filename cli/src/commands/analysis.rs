@@ -49,6 +49,22 @@ pub struct Strategy {
     pub eigenvalues: Vec<f64>,
 }
 
+impl Strategy {
+    /// The analysis object, once built.
+    pub(crate) fn analysis_mut(&mut self) -> Option<&mut Analysis> {
+        self.analysis.as_mut()
+    }
+    /// Iterations and norm of the last step (`testIter`, `testNorm`).
+    pub(crate) fn last_step(&self) -> (usize, f64) {
+        (self.last_iterations, self.last_norm)
+    }
+    /// Sets what [`Strategy::last_step`] returns (restoring a checkpoint).
+    pub(crate) fn set_last_step(&mut self, (iterations, norm): (usize, f64)) {
+        self.last_iterations = iterations;
+        self.last_norm = norm;
+    }
+}
+
 fn integrator(words: &[String]) -> Result<Box<dyn Integrator>, CliError> {
     let mut a = Args::new("integrator", words.to_vec());
     let name = a.word("type")?;
@@ -403,7 +419,8 @@ pub fn analyze(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     } else {
         0
     };
-    for k in 0..n {
+    let done = crate::checkpoint::resume_call(s)?;
+    for k in done..n {
         let (Some(an), Some(d)) = (s.strategy.analysis.as_mut(), s.domain.as_mut()) else {
             return Err(a.error("no model or analysis"));
         };
@@ -414,6 +431,7 @@ pub fn analyze(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
                 s.stats.steps += 1;
                 s.stats.iterations += r.iterations;
                 record_all(s)?;
+                crate::checkpoint::after_step(s, k + 1)?;
                 if report_every > 0 && (k + 1) % report_every == 0 {
                     let t = s.domain.as_ref().map(|d| d.time()).unwrap_or(0.0);
                     eprintln!(

@@ -4,14 +4,14 @@
 //! which it was reached (OpenSees's `EnvelopeNodeRecorder` / `EnvelopeElementRecorder`).
 
 /// A value and the time it was reached.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct AtTime {
     time: f64,
     value: f64,
 }
 
 /// Envelope of every column.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Envelope {
     time: bool,
     /// Per column: (min, max, max |.|).

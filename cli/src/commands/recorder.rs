@@ -8,7 +8,7 @@ use crate::error::CliError;
 use crate::session::{Reply, Session};
 use seisfe::kernel::{Domain, EleTag, NodeTag, Response, TimeSeries};
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::{BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
 /// What a node recorder reads.
@@ -82,8 +82,20 @@ pub struct Output {
 }
 
 impl Output {
-    fn create(path: PathBuf, precision: usize) -> Result<Self, CliError> {
-        let file = File::create(&path).map_err(|e| CliError::File {
+    /// Creates (truncates) the file, or with `keep` opens it at its end (fast-forwarding
+    /// to a checkpoint, which cuts it to its length at the checkpoint's step).
+    fn create(path: PathBuf, precision: usize, keep: bool) -> Result<Self, CliError> {
+        let opened = if keep {
+            std::fs::OpenOptions::new()
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .open(&path)
+                .and_then(|mut f| f.seek(SeekFrom::End(0)).map(|_| f))
+        } else {
+            File::create(&path)
+        };
+        let file = opened.map_err(|e| CliError::File {
             command: "recorder".into(),
             path: path.display().to_string(),
             message: e.to_string(),
@@ -192,6 +204,17 @@ impl Source {
     }
 }
 
+/// A recorder in a checkpoint: its file, the file's length and its envelope.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RecorderState {
+    /// The file.
+    pub path: PathBuf,
+    /// Its length in bytes at the checkpoint's step.
+    pub len: u64,
+    /// The envelope so far (`EnvelopeNode`, `EnvelopeElement`).
+    pub envelope: Option<Envelope>,
+}
+
 /// One recorder.
 #[derive(Debug)]
 pub struct OsRecorder {
@@ -220,6 +243,60 @@ impl OsRecorder {
                 self.output.line(&row)
             }
         }
+    }
+
+    /// The state to keep in a checkpoint (the file flushed).
+    pub fn checkpoint_state(&mut self) -> Result<RecorderState, CliError> {
+        let out = &mut self.output;
+        let io = |e: std::io::Error| CliError::File {
+            command: "recorder".into(),
+            path: out.path.display().to_string(),
+            message: e.to_string(),
+        };
+        out.writer.flush().map_err(io)?;
+        let len = out.writer.get_ref().metadata().map_err(io)?.len();
+        Ok(RecorderState {
+            path: out.path.clone(),
+            len,
+            envelope: self.envelope.clone(),
+        })
+    }
+
+    /// Restores a checkpoint's state: the file cut to its length then, the envelope.
+    pub fn restore_checkpoint(&mut self, st: &RecorderState) -> Result<(), CliError> {
+        let out = &mut self.output;
+        // the folder may differ (`--out`), the file is the same
+        if out.path.file_name() != st.path.file_name() {
+            return Err(CliError::input(
+                "recorder",
+                format!(
+                    "the checkpoint's recorder writes '{}', the script's '{}'",
+                    st.path.display(),
+                    out.path.display()
+                ),
+            ));
+        }
+        let io = |e: std::io::Error| CliError::File {
+            command: "recorder".into(),
+            path: out.path.display().to_string(),
+            message: e.to_string(),
+        };
+        out.writer.flush().map_err(io)?;
+        let file = out.writer.get_mut();
+        if file.metadata().map_err(io)?.len() < st.len {
+            return Err(CliError::input(
+                "recorder",
+                format!(
+                    "'{}' is shorter than at the checkpoint ({} bytes)",
+                    out.path.display(),
+                    st.len
+                ),
+            ));
+        }
+        file.set_len(st.len).map_err(io)?;
+        out.writer.seek(SeekFrom::Start(st.len)).map_err(io)?;
+        self.envelope.clone_from(&st.envelope);
+        Ok(())
     }
 
     /// Writes what is kept to the end (the three envelope lines).
@@ -453,7 +530,11 @@ pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
         // `seisfe check`: the recorder is validated, no file is written
         return Ok(Reply::empty());
     }
-    let output = Output::create(output_path(&s.mode.out_dir, &file), precision)?;
+    let keep = s
+        .checkpoint
+        .as_ref()
+        .is_some_and(|c| c.fast_forwarding());
+    let output = Output::create(output_path(&s.mode.out_dir, &file), precision, keep)?;
     s.recorders.push(OsRecorder {
         source,
         output,

@@ -1,6 +1,7 @@
 //! The modified Bouc-Wen model of an MR damper (Spencer et al. 1997, Eq. 2.12-2.14) and its
 //! implicit time integration.
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, non_negative, positive};
 use seisfe_kernel::ElementError;
 use seisfe_materials::bracketed_newton;
@@ -149,7 +150,7 @@ impl MrDamperParams {
 
 /// Internal state of the damper: `y` (displacement of the inner node), `z` (Bouc-Wen
 /// variable, a length), `u` (filtered voltage).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct MrState {
     /// Displacement `y` of Fig. 2.1.
     pub y: f64,
@@ -160,7 +161,7 @@ pub struct MrState {
 }
 
 /// Result of one implicit step: the state at the end, the force, `df/dx` and `df/dx'`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MrStep {
     /// State at the end of the step.
     pub state: MrState,

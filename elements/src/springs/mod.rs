@@ -48,6 +48,18 @@ macro_rules! delegate_element {
             fn rayleigh_damping(&self) -> bool {
                 self.core.rayleigh
             }
+            fn save_state(
+                &self,
+                w: &mut seisfe_kernel::snapshot::StateWriter,
+            ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+                self.core.save_state(w)
+            }
+            fn restore_state(
+                &mut self,
+                r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+            ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+                self.core.restore_state(r)
+            }
             fn constant_tangent(&self) -> bool {
                 self.core.constant()
             }

@@ -66,6 +66,21 @@ pub trait CoordTransform: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn commit(&mut self);
     /// Returns to the committed state.
     fn revert(&mut self);
+    /// Writes the transformation's state for a checkpoint ([`seisfe_kernel::snapshot`]);
+    /// the default refuses, naming the transformation.
+    fn save_state(
+        &self,
+        _w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        Err(seisfe_kernel::snapshot::unsupported(self.type_name()))
+    }
+    /// Reads back what [`CoordTransform::save_state`] wrote; the default refuses.
+    fn restore_state(
+        &mut self,
+        _r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        Err(seisfe_kernel::snapshot::unsupported(self.type_name()))
+    }
     /// Returns to the undeformed state.
     fn revert_to_start(&mut self);
 }

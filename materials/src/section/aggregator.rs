@@ -120,6 +120,26 @@ impl SectionAggregator {
 }
 
 impl Section for SectionAggregator {
+    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        if let Some(b) = &self.base {
+            b.save_state(w)?;
+        }
+        for m in &self.materials {
+            m.save_state(w)?;
+        }
+        w.put(&(&self.def, &self.committed_def, &self.res))?;
+        Ok(())
+    }
+    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        if let Some(b) = &mut self.base {
+            b.restore_state(r)?;
+        }
+        for m in &mut self.materials {
+            m.restore_state(r)?;
+        }
+        (self.def, self.committed_def, self.res) = r.get()?;
+        Ok(())
+    }
     fn type_name(&self) -> &'static str {
         NAME
     }

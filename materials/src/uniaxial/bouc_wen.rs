@@ -2,6 +2,7 @@
 //! implicitly (backward Euler with a safeguarded Newton iteration on `z`), and OpenSees's
 //! `BoucWen` (Haukaas's `BoucWenMaterial`, with its degradation and its Newton iteration).
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use super::root::bracketed_newton;
 use crate::validate::{finite, non_negative, positive, require};
@@ -62,7 +63,7 @@ pub struct BoucWen {
     state: Committed<State>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     strain: f64,
     z: f64,
@@ -290,6 +291,7 @@ impl BoucWen {
 }
 
 impl UniaxialMaterial for BoucWen {
+    seisfe_kernel::serde_state!(state);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -1,13 +1,15 @@
 //! The trial / committed pair of a material's history variables (OpenSees's `T*` and `C*`
 //! members), with the protocol every path-dependent material shares.
 
+use serde::{Deserialize, Serialize};
+
 /// A material's history `S` at the trial and at the last committed state.
 ///
 /// `set_trial` of a material starts from [`Committed::start_trial`] (a copy of the committed
 /// history), so it may be called any number of times per step; [`Committed::commit`] accepts the
 /// trial, [`Committed::revert`] drops it and [`Committed::revert_to_start`] returns both to the
 /// virgin history.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Committed<S> {
     trial: S,
     committed: S,

@@ -1,12 +1,13 @@
 //! Kent-Scott-Park concrete without tension (OpenSees `Concrete01`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, negative, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
 const NAME: &str = "Concrete01";
 
 /// History and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     min_strain: f64,
     end_strain: f64,
@@ -163,6 +164,7 @@ impl State {
 }
 
 impl UniaxialMaterial for Concrete01 {
+    seisfe_kernel::serde_state!(trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

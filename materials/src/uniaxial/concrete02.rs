@@ -1,5 +1,6 @@
 //! Kent-Scott-Park concrete with linear tension softening (OpenSees `Concrete02`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -9,7 +10,7 @@ const NAME: &str = "Concrete02";
 const FLAT_TANGENT: f64 = 1.0e-10;
 
 /// History and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     /// Smallest (most compressive) strain reached.
     ecmin: f64,
@@ -222,6 +223,7 @@ impl State {
 }
 
 impl UniaxialMaterial for Concrete02 {
+    seisfe_kernel::serde_state!(trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -1,6 +1,7 @@
 //! Popovics concrete with Karsan-Jirsa unloading and exponential tension softening (OpenSees
 //! `Concrete04`, N. Mitra 2004).
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
@@ -8,7 +9,7 @@ use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 const NAME: &str = "Concrete04";
 
 /// History and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     /// Most compressive strain reached.
     min_strain: f64,
@@ -196,6 +197,7 @@ impl Concrete04 {
 }
 
 impl UniaxialMaterial for Concrete04 {
+    seisfe_kernel::serde_state!(state);
     fn type_name(&self) -> &'static str {
         NAME
     }

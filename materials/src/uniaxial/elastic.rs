@@ -36,6 +36,7 @@ impl Elastic {
 }
 
 impl UniaxialMaterial for Elastic {
+    seisfe_kernel::serde_state!(strain, rate, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

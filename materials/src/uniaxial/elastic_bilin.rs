@@ -84,6 +84,7 @@ impl ElasticBilin {
 }
 
 impl UniaxialMaterial for ElasticBilin {
+    seisfe_kernel::serde_state!(strain, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

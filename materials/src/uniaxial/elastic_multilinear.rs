@@ -117,6 +117,7 @@ impl ElasticMultiLinear {
 }
 
 impl UniaxialMaterial for ElasticMultiLinear {
+    seisfe_kernel::serde_state!(strain, rate, stress, tangent, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

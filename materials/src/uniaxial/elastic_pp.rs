@@ -1,12 +1,13 @@
 //! Elastic-perfectly-plastic material (OpenSees `ElasticPP E epsyP <epsyN eps0>`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{finite, negative, positive};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
 const NAME: &str = "ElasticPP";
 
 /// Trial or committed response.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Point {
     strain: f64,
     stress: f64,
@@ -71,6 +72,7 @@ impl ElasticPP {
 }
 
 impl UniaxialMaterial for ElasticPP {
+    seisfe_kernel::serde_state!(eps_p, trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

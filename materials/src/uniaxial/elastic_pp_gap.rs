@@ -1,12 +1,13 @@
 //! Elastic-perfectly-plastic gap material (OpenSees `ElasticPPGap E Fy gap <eta> <damage>`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{finite, invalid, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
 const NAME: &str = "ElasticPPGap";
 
 /// Trial or committed response.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Point {
     strain: f64,
     stress: f64,
@@ -120,6 +121,7 @@ impl ElasticPPGap {
 }
 
 impl UniaxialMaterial for ElasticPPGap {
+    seisfe_kernel::serde_state!(max_elastic, min_elastic, trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

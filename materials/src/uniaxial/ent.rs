@@ -29,6 +29,7 @@ impl ENT {
 }
 
 impl UniaxialMaterial for ENT {
+    seisfe_kernel::serde_state!(strain, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

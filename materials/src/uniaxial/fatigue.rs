@@ -1,6 +1,7 @@
 //! Low-cycle fatigue failure of a wrapped material (OpenSees `Fatigue`, class
 //! `FatigueMaterial`, Uriz 2005).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{finite, invalid, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -13,7 +14,7 @@ const FAILED: f64 = 1.0e-8;
 const MIN_RANGE: f64 = 1.0e-10;
 
 /// The rainflow counter and damage, changed only on commit (OpenSees's `A B C D X Y PCC ...`).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct Counter {
     /// Damage of the counted cycles (`DI`).
     damage: f64,
@@ -244,6 +245,16 @@ fn sign(a: f64) -> i8 {
 }
 
 impl UniaxialMaterial for Fatigue {
+    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.material.save_state(w)?;
+        w.put(&(self.strain, self.committed, self.counter, self.failed))?;
+        Ok(())
+    }
+    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.material.restore_state(r)?;
+        (self.strain, self.committed, self.counter, self.failed) = r.get()?;
+        Ok(())
+    }
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -2,6 +2,7 @@
 //! `Hysteretic`, class `HystereticMaterial`, M. H. Scott's modification of Filippou's
 //! `Hyster2.f90`).
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{invalid, non_negative, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
@@ -110,7 +111,7 @@ impl Backbone {
 type Load = Option<usize>;
 
 /// History and response of one state; `peak` and `zero` are in global strain.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     /// Largest and smallest strain reached, grown by damage (`rotMax`, `rotMin`).
     peak: [f64; 2],
@@ -387,6 +388,7 @@ fn side(
 }
 
 impl UniaxialMaterial for Hysteretic {
+    seisfe_kernel::serde_state!(state);
     fn type_name(&self) -> &'static str {
         NAME
     }

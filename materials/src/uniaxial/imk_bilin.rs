@@ -1,6 +1,7 @@
 //! The modified Ibarra-Medina-Krawinkler model with bilinear hysteresis (OpenSees `IMKBilin`,
 //! A. Elkady and D. Lignos's implementation, the "Nov22" code of OpenSees 3.7).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -11,7 +12,7 @@ const ZERO_TANGENT: f64 = 1.0e-6;
 
 /// One side of the current backbone in global signs (negative side negative): yield point,
 /// capping point, residual strength, post-yield and post-capping slopes.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Backbone {
     uy: f64,
     fy: f64,
@@ -23,7 +24,7 @@ struct Backbone {
 }
 
 /// Where the material is (OpenSees's `Failure_State`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 enum Failure {
     /// 0: elastic.
     Elastic,
@@ -40,7 +41,7 @@ enum Failure {
 }
 
 /// History and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     pos: Backbone,
     neg: Backbone,
@@ -402,6 +403,7 @@ impl IMKBilin {
 }
 
 impl UniaxialMaterial for IMKBilin {
+    seisfe_kernel::serde_state!(trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -2,6 +2,7 @@
 //! (OpenSees `ModIMKPeakOriented`, Lignos and Krawinkler 2011, with Ribeiro and Barbosa's
 //! `nFactor` of 2013).
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
@@ -59,7 +60,7 @@ pub struct ImkParameters {
 }
 
 /// All history variables of OpenSees's implementation (its names in comments).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     d: f64,
     f: f64,
@@ -753,6 +754,7 @@ impl State {
 }
 
 impl UniaxialMaterial for ModIMKPeakOriented {
+    seisfe_kernel::serde_state!(state, committed_once);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -1,5 +1,6 @@
 //! Multilinear kinematic hardening (OpenSees `MultiLinear`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -7,7 +8,7 @@ const NAME: &str = "MultiLinear";
 
 /// One segment of the current (shifted) curve: its end points on the negative and positive
 /// sides, its slope and its strain width (OpenSees's row of `data`).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Segment {
     neg_strain: f64,
     pos_strain: f64,
@@ -18,7 +19,7 @@ struct Segment {
 }
 
 /// Trial or committed response; `segment` 0 is the elastic one.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     strain: f64,
     stress: f64,
@@ -150,6 +151,7 @@ impl MultiLinear {
 }
 
 impl UniaxialMaterial for MultiLinear {
+    seisfe_kernel::serde_state!(segments, trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -1,6 +1,7 @@
 //! Quadri-linear pinched hysteresis with stiffness, strength and unloading-stiffness damage
 //! (OpenSees `Pinching4`, class `Pinching4Material`, N. Mitra and L. N. Lowes).
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{finite, invalid, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
@@ -67,7 +68,7 @@ type Path = ([f64; 4], [f64; 4]);
 
 /// History of one state (OpenSees's trial and committed variables, and those its setTrial
 /// leaves changed: the damaged stiffnesses, demands and envelopes).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct State {
     /// 0 elastic start, 1 positive envelope, 2 negative envelope, 3 unloading or reloading
     /// toward the negative side, 4 toward the positive side.
@@ -654,6 +655,7 @@ fn on_path((e, f): &Path, u: f64) -> (f64, f64) {
 }
 
 impl UniaxialMaterial for Pinching4 {
+    seisfe_kernel::serde_state!(state, revert_step);
     fn type_name(&self) -> &'static str {
         NAME
     }

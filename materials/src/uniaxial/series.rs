@@ -1,5 +1,6 @@
 //! Materials in series (OpenSees `Series`, class `SeriesMaterial`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, positive};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
@@ -21,7 +22,7 @@ fn bounded_inverse(k: f64) -> f64 {
 
 /// The state of the local iteration: the series response and each component's strain,
 /// stress and flexibility at its last update.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Iterate {
     strain: f64,
     stress: f64,
@@ -117,6 +118,22 @@ fn series_initial_tangent(materials: &[Box<dyn UniaxialMaterial>]) -> f64 {
 }
 
 impl UniaxialMaterial for Series {
+    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        for m in &self.materials {
+            m.save_state(w)?;
+        }
+        w.put(&self.trial)?;
+        w.put(&self.committed)?;
+        Ok(())
+    }
+    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        for m in &mut self.materials {
+            m.restore_state(r)?;
+        }
+        self.trial = r.get()?;
+        self.committed = r.get()?;
+        Ok(())
+    }
     fn type_name(&self) -> &'static str {
         NAME
     }

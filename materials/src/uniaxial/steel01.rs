@@ -1,12 +1,13 @@
 //! Bilinear kinematic-hardening steel with optional isotropic hardening (OpenSees `Steel01`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
 const NAME: &str = "Steel01";
 
 /// Loading direction of the last strain increment.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 enum Loading {
     None,
     Up,
@@ -14,7 +15,7 @@ enum Loading {
 }
 
 /// History and response of one state (trial or committed).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     min_strain: f64,
     max_strain: f64,
@@ -120,6 +121,7 @@ impl Steel01 {
 }
 
 impl UniaxialMaterial for Steel01 {
+    seisfe_kernel::serde_state!(trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -1,12 +1,13 @@
 //! Giuffre-Menegotto-Pinto steel with isotropic hardening (OpenSees `Steel02`).
 
+use serde::{Deserialize, Serialize};
 use crate::validate::{finite, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
 
 const NAME: &str = "Steel02";
 
 /// Branch of the Menegotto-Pinto curve (OpenSees's `kon`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 enum Branch {
     /// Not loaded yet (OpenSees `kon = 0` / `3`).
     Virgin,
@@ -17,7 +18,7 @@ enum Branch {
 }
 
 /// History variables and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     branch: Branch,
     /// Largest and smallest strain at a reversal so far.
@@ -231,6 +232,7 @@ impl State {
 }
 
 impl UniaxialMaterial for Steel02 {
+    seisfe_kernel::serde_state!(trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

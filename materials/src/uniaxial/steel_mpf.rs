@@ -1,6 +1,7 @@
 //! Menegotto-Pinto steel with Filippou's isotropic hardening and asymmetric yield (OpenSees
 //! `SteelMPF`, Kolozvari, Orakcal and Wallace 2015).
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
@@ -9,7 +10,7 @@ const NAME: &str = "SteelMPF";
 
 /// One Menegotto-Pinto curve in a side's own orientation (negative side mirrored): from the
 /// reversal point `(er, sigr)` toward the asymptote intersection `(e0, sig0)` with exponent `r`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Curve {
     er: f64,
     sigr: f64,
@@ -41,7 +42,7 @@ fn menegotto_pinto(est: f64, r: f64, b: f64) -> (f64, f64) {
 /// History of one side (in its own orientation): the current curve toward it, the one before
 /// (OpenSees's `...twoprev`), whether the current reversal left that previous curve (`out`),
 /// and the extreme reversal strain on the other side (`...maxmax`, mirrored).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Side {
     cur: Curve,
     prev: Curve,
@@ -50,7 +51,7 @@ struct Side {
 }
 
 /// History and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     /// Loading direction of the last step (1, -1; 0 before the first loading).
     inc: i8,
@@ -252,6 +253,7 @@ impl SteelMPF {
 }
 
 impl UniaxialMaterial for SteelMPF {
+    seisfe_kernel::serde_state!(state);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -50,6 +50,7 @@ impl Viscous {
 }
 
 impl UniaxialMaterial for Viscous {
+    seisfe_kernel::serde_state!(strain, rate, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -1,6 +1,7 @@
 //! The adaptive increment shared by OpenSees's static integrators (`LoadControl dLambda
 //! numIter min max`, `DisplacementControl node dof dU numIter min max`).
 
+use serde::{Deserialize, Serialize};
 use super::invalid;
 use seisfe_kernel::AnalysisError;
 
@@ -8,7 +9,7 @@ use seisfe_kernel::AnalysisError;
 /// `DisplacementControl::newStep`): by `numIter / n_last`, `n_last` the corrections of the
 /// previous step as OpenSees counts them, then clamped to `[min, max]`. Without the optional
 /// triple, `min = max = incr` and the increment is constant.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub(crate) struct AdaptiveIncrement {
     incr: f64,
     num_iter: f64,

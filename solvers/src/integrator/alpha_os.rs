@@ -117,6 +117,7 @@ pub(crate) fn right_hand_side(alpha: f64, e: &[f64], r: &mut [f64]) {
 }
 
 impl Integrator for AlphaOs {
+    seisfe_kernel::serde_state!(e, r_pred, ma);
     fn name(&self) -> &'static str {
         "AlphaOS"
     }

@@ -17,6 +17,7 @@ impl CentralDifference {
 }
 
 impl Integrator for CentralDifference {
+    seisfe_kernel::no_state!();
     fn name(&self) -> &'static str {
         "CentralDifference"
     }

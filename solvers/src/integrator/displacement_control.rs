@@ -64,6 +64,7 @@ impl DisplacementControl {
 }
 
 impl Integrator for DisplacementControl {
+    seisfe_kernel::serde_state!(increment, first, p_ref, du_p);
     fn name(&self) -> &'static str {
         "DisplacementControl"
     }

@@ -94,6 +94,7 @@ impl GeneralizedAlpha {
 }
 
 impl Integrator for GeneralizedAlpha {
+    seisfe_kernel::no_state!();
     fn name(&self) -> &'static str {
         self.name
     }

@@ -43,6 +43,7 @@ impl LoadControl {
 }
 
 impl Integrator for LoadControl {
+    seisfe_kernel::serde_state!(increment);
     fn name(&self) -> &'static str {
         "LoadControl"
     }

@@ -32,6 +32,7 @@ impl Newmark {
 }
 
 impl Integrator for Newmark {
+    seisfe_kernel::no_state!();
     fn name(&self) -> &'static str {
         "Newmark"
     }

@@ -2,6 +2,8 @@
 //! plateau joined smoothly, a quadratic transition and Mohle's hardening curve to the peak
 //! (`ReinforcingSteel::Backbone_fNat`, `Backbone_E`, `updateHardeningLoactionParams`).
 
+use serde::{Deserialize, Serialize};
+
 /// The constants of the bar, in natural stress and strain (OpenSees's `eyp, fyp, Esp, esup,
 /// Esup`) and the engineering inputs the hardening point moves with.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,7 +25,7 @@ pub(super) struct Bar {
 
 /// The backbone shape for one isotropic-hardening factor (the strain-hardening point moves
 /// toward the yield point as the factor drops below 1).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(super) struct Backbone {
     /// The factor (`THardFact`), in [hardLim, 1].
     pub factor: f64,

@@ -1,6 +1,8 @@
 //! The Menegotto-Pinto branch of `ReinforcingSteel` between two points with given slopes
 //! (`ReinforcingSteel::MP_f`, `MP_E`, `SetMP`, `MPfunc`).
 
+use serde::{Deserialize, Serialize};
+
 /// OpenSees's iteration limit of `SetMP`.
 const MAX_ITER: usize = 50;
 
@@ -8,7 +10,7 @@ const MAX_ITER: usize = 50;
 /// (natural strain and stress), with exponent `r`, the secant `secant`, and the fitted `q`
 /// and characteristic stress `fch` (OpenSees's `TR, Tfch, TQ, TEsec, Tea, Tfa, TEa, Teb, Tfb,
 /// TEb`).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(super) struct Curve {
     pub r: f64,
     pub fch: f64,

@@ -6,6 +6,7 @@ mod backbone;
 mod curve;
 mod rules;
 
+use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{finite, invalid, positive, require};
 use backbone::{Backbone, Bar};
@@ -76,7 +77,7 @@ impl Default for ReinforcingSteelOptions {
 }
 
 /// History of one state (OpenSees's trial and committed members), natural strain and stress.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     /// `TBranchNum`: 0 virgin, 1 tension and 2 compression envelope, 3 .. 20 cyclic branches,
     /// -1 failed.
@@ -423,6 +424,7 @@ fn virgin(bar: &Bar) -> State {
 }
 
 impl UniaxialMaterial for ReinforcingSteel {
+    seisfe_kernel::serde_state!(state);
     fn type_name(&self) -> &'static str {
         NAME
     }
