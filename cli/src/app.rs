@@ -2,8 +2,8 @@
 //! crate runs the same CLI with its own [`Registry`] (its elements and materials usable by
 //! name from scripts).
 
-use crate::commands::table::COMMANDS;
 use crate::checkpoint::Checkpointing;
+use crate::commands::table::COMMANDS;
 use crate::{check, motion_info, native, run_script_with, Ending, RunMode};
 use clap::{Parser, Subcommand};
 use seisfe_registry::{compatibility_markdown, Registry};

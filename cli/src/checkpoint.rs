@@ -133,8 +133,8 @@ impl Checkpointing {
     /// Resumes from the snapshot at `path` (and writes new ones as `self` says).
     pub fn resume_from(mut self, path: &std::path::Path) -> Result<Self, CliError> {
         let bytes = snapshot::read(path).map_err(|e| error(e.to_string()))?;
-        let (header, snapshot): (Header, CliSnapshot) = snapshot::decode_any(&bytes)
-            .map_err(|e| error(format!("{}: {e}", path.display())))?;
+        let (header, snapshot): (Header, CliSnapshot) =
+            snapshot::decode_any(&bytes).map_err(|e| error(format!("{}: {e}", path.display())))?;
         self.resume = Some(Resume {
             header,
             snapshot: Box::new(snapshot),
@@ -287,7 +287,12 @@ pub fn after_step(s: &mut Session, call_steps: usize) -> Result<(), CliError> {
     let start = Instant::now();
     let model = fingerprint(s)?;
     let state = |e: snapshot::StateError| error(e.to_string());
-    let domain = s.domain.as_ref().expect("analysed").save_state().map_err(state)?;
+    let domain = s
+        .domain
+        .as_ref()
+        .expect("analysed")
+        .save_state()
+        .map_err(state)?;
     let analysis = s
         .strategy
         .analysis_mut()

@@ -56,7 +56,11 @@ fn same_files(dir: &Path, a: &str, b: &str) -> usize {
             std::fs::read(dir.join(b).join(name)).unwrap(),
         );
         assert!(!x.is_empty(), "{} is empty", p.display());
-        assert!(x == y, "{} differs from the uninterrupted run's", name.to_string_lossy());
+        assert!(
+            x == y,
+            "{} differs from the uninterrupted run's",
+            name.to_string_lossy()
+        );
         n += 1;
     }
     n
@@ -81,7 +85,11 @@ fn check_resume(dir: &Path, every: usize) -> usize {
     }
     let resumed = ok(&seisfe(dir, "resumed", &["--resume", "run.ck"]));
     // the same summary (steps, iterations, failed calls, time)
-    let summary = |s: &str| s.lines().find(|l| l.starts_with("summary:")).map(|l| l.rsplit_once(';').unwrap().0.to_string());
+    let summary = |s: &str| {
+        s.lines()
+            .find(|l| l.starts_with("summary:"))
+            .map(|l| l.rsplit_once(';').unwrap().0.to_string())
+    };
     assert_eq!(summary(&full), summary(&resumed), "{resumed}");
     same_files(dir, "full", "resumed")
 }
@@ -136,25 +144,59 @@ fn analyze_one_loop_with_fallbacks_resumes_bit_for_bit() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// A 3D frame (fiber section with torsion, corotational and P-Delta transformations,
+/// generalized-alpha), resumed from step 35 of 60.
+#[test]
+fn frame_3d_resumes_bit_for_bit() {
+    let script = std::fs::read_to_string(fixtures().join("frame_3d.tcl")).unwrap();
+    let dir = workspace("3d", &script);
+    assert_eq!(check_resume(&dir, 35), 2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Two static stages (gravity, held by `loadConst`, then a displacement-controlled
+/// pushover with adaptive increments in a Tcl loop), resumed in the pushover.
+#[test]
+fn static_stages_resume_bit_for_bit() {
+    let script = std::fs::read_to_string(fixtures().join("pushover.tcl")).unwrap();
+    let dir = workspace("push", &script);
+    assert_eq!(check_resume(&dir, 37), 4);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// A checkpoint of one model is refused for another, and a script that takes another path
 /// than the checkpointed run is refused, each with an error that says so.
 #[test]
 fn other_models_and_other_paths_are_refused() {
     let base = "source components.tcl\nmodel basic -ndm 2 -ndf 3\nspring 1 Steel01\n";
-    let dir = workspace("refuse", &format!("{base}run_analysis 20 {{Newmark 0.5 0.25}} 0\nanalyze 20 0.01\n"));
-    ok(&seisfe(&dir, "a", &["--checkpoint", "run.ck", "--checkpoint-every", "10"]));
+    let dir = workspace(
+        "refuse",
+        &format!("{base}run_analysis 20 {{Newmark 0.5 0.25}} 0\nanalyze 20 0.01\n"),
+    );
+    ok(&seisfe(
+        &dir,
+        "a",
+        &["--checkpoint", "run.ck", "--checkpoint-every", "10"],
+    ));
     // another material: same commands, another model
     let other = format!("source components.tcl\nmodel basic -ndm 2 -ndf 3\nspring 1 Steel02\nrun_analysis 20 {{Newmark 0.5 0.25}} 0\nanalyze 20 0.01\n");
     std::fs::write(dir.join("model.tcl"), other).unwrap();
     let o = seisfe(&dir, "b", &["--resume", "run.ck"]);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && err.contains("another model"), "{err}");
+    assert!(
+        !o.status.success() && err.contains("another model"),
+        "{err}"
+    );
     // another path: the analysis in two calls
-    let split = format!("{base}run_analysis 20 {{Newmark 0.5 0.25}} 0\nanalyze 5 0.01\nanalyze 15 0.01\n");
+    let split =
+        format!("{base}run_analysis 20 {{Newmark 0.5 0.25}} 0\nanalyze 5 0.01\nanalyze 15 0.01\n");
     std::fs::write(dir.join("model.tcl"), split).unwrap();
     let o = seisfe(&dir, "c", &["--resume", "run.ck"]);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && err.contains("does not follow"), "{err}");
+    assert!(
+        !o.status.success() && err.contains("does not follow"),
+        "{err}"
+    );
     // a script that ends before the checkpoint's step
     let short = format!("{base}run_analysis 20 {{Newmark 0.5 0.25}} 0\n");
     std::fs::write(dir.join("model.tcl"), short).unwrap();
@@ -165,7 +207,10 @@ fn other_models_and_other_paths_are_refused() {
     std::fs::write(dir.join("junk.ck"), b"not a checkpoint").unwrap();
     let o = seisfe(&dir, "e", &["--resume", "junk.ck"]);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && err.contains("not a seisfe checkpoint"), "{err}");
+    assert!(
+        !o.status.success() && err.contains("not a seisfe checkpoint"),
+        "{err}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -187,16 +232,24 @@ fn fiber_frame_killed_mid_run_resumes_to_the_same_files() {
         .unwrap();
     let start = Instant::now();
     while !dir.join("run.ck").exists() {
-        assert!(start.elapsed() < Duration::from_secs(60), "no checkpoint written");
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "no checkpoint written"
+        );
         std::thread::sleep(Duration::from_millis(2));
     }
     std::thread::sleep(Duration::from_millis(30));
     // still running: this is a kill mid-run (Child::kill sends SIGKILL on Unix)
-    assert!(child.try_wait().unwrap().is_none(), "the run ended before the kill");
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the run ended before the kill"
+    );
     child.kill().unwrap();
     child.wait().unwrap();
     let full_len = std::fs::metadata(dir.join("full/disp.out")).unwrap().len();
-    let killed_len = std::fs::metadata(dir.join("killed/disp.out")).unwrap().len();
+    let killed_len = std::fs::metadata(dir.join("killed/disp.out"))
+        .unwrap()
+        .len();
     assert!(killed_len < full_len, "killed after the end");
     let o = seisfe(&dir, "killed", &["--resume", "run.ck"]);
     ok(&o);
@@ -225,10 +278,30 @@ fn component(k: usize, i: usize, material: &str) -> String {
 }
 
 const MATERIALS: [&str; 25] = [
-    "Elastic", "ElasticPP", "ElasticPPGap", "Steel01", "Steel02", "Concrete01", "Concrete02",
-    "Concrete04", "ENT", "Viscous", "ElasticBilin", "ElasticMultiLinear", "Hysteretic",
-    "MultiLinear", "SteelMPF", "ModIMKPeakOriented", "IMKBilin", "Pinching4",
-    "ReinforcingSteel", "BoucWen", "Parallel", "Series", "MinMax", "InitStrainMaterial",
+    "Elastic",
+    "ElasticPP",
+    "ElasticPPGap",
+    "Steel01",
+    "Steel02",
+    "Concrete01",
+    "Concrete02",
+    "Concrete04",
+    "ENT",
+    "Viscous",
+    "ElasticBilin",
+    "ElasticMultiLinear",
+    "Hysteretic",
+    "MultiLinear",
+    "SteelMPF",
+    "ModIMKPeakOriented",
+    "IMKBilin",
+    "Pinching4",
+    "ReinforcingSteel",
+    "BoucWen",
+    "Parallel",
+    "Series",
+    "MinMax",
+    "InitStrainMaterial",
     "Fatigue",
 ];
 

@@ -341,13 +341,19 @@ fn bending_mass<const N: usize>(
 }
 
 impl Element for ElasticBeamColumn {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.transf.save_state(w)?;
         w.put(&self.q)?;
         w.put(&self.force[..])?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.transf.restore_state(r)?;
         self.q = r.get()?;
         r.get_into(&mut self.force)?;

@@ -1,10 +1,10 @@
 //! The zero-length impact rocking element (Section 4.3.3): a Gaussian impact force on the
 //! rocking rotation, active while a rocking body passes through `θ = 0`.
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, non_negative, positive, trial_slice, two_nodes};
 use faer::MatMut;
 use seisfe_kernel::{Element, ElementError, ElementTrial, NodeIdx, Response};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 const NAME: &str = "ZeroLengthImpactRocking";
@@ -253,12 +253,32 @@ impl ZeroLengthImpactRocking {
 }
 
 impl Element for ZeroLengthImpactRocking {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
-        w.put(&(self.theta, self.omega, self.force, self.k, self.active, self.committed))?;
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        w.put(&(
+            self.theta,
+            self.omega,
+            self.force,
+            self.k,
+            self.active,
+            self.committed,
+        ))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
-        (self.theta, self.omega, self.force, self.k, self.active, self.committed) = r.get()?;
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        (
+            self.theta,
+            self.omega,
+            self.force,
+            self.k,
+            self.active,
+            self.committed,
+        ) = r.get()?;
         Ok(())
     }
     fn type_name(&self) -> &'static str {

@@ -398,11 +398,17 @@ fn congruent(t: &Buf, k: &Buf, n: usize, out: &mut Buf) {
 }
 
 impl Element for ElasticTimoshenkoBeam {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         w.put(&(self.ql, self.u, self.u_committed, self.axial, self.force))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         (self.ql, self.u, self.u_committed, self.axial, self.force) = r.get()?;
         Ok(())
     }

@@ -201,7 +201,10 @@ fn name(g: TrussGeometry) -> &'static str {
 }
 
 impl Element for Truss {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.material.save_state(w)?;
         for v in [&self.du, &self.dv, &self.n] {
             w.put(v.as_slice())?;
@@ -214,7 +217,10 @@ impl Element for Truss {
         w.put(&(c.ln, c.force))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.material.restore_state(r)?;
         for v in [&mut self.du, &mut self.dv, &mut self.n] {
             r.get_into(v.as_mut_slice())?;

@@ -170,14 +170,20 @@ fn congruence(rows: &[[f64; 12]], ks: &Mat<f64>, nd: usize, mut k: MatMut<'_, f6
 }
 
 impl Element for ZeroLengthSection {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.section.save_state(w)?;
         w.put(&(&self.def, self.force))?;
         crate::state::put_mat(w, &self.k)?;
         crate::state::put_mat(w, &self.ks)?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.section.restore_state(r)?;
         (self.def, self.force) = r.get()?;
         crate::state::get_mat(r, &mut self.k)?;

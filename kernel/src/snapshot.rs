@@ -8,6 +8,11 @@
 //! with serde ([`postcard`]: `f64` as its 8 little-endian bytes), so a restored state is
 //! bit for bit the saved one and the analysis goes on exactly as if it had never stopped.
 //!
+//! Nonlinear algorithms and convergence tests keep nothing from one step to the next (their
+//! work vectors are rebuilt at each step), so they have no state to save; a factorization an
+//! analysis reuses across steps is saved as the matrix it factored and factored again on
+//! restore ([`crate::analysis::AnalysisState`]).
+//!
 //! A file is a [`Header`] (magic, format version, seisfe version, model fingerprint) and a
 //! body; [`encode`] / [`decode`] check the header, [`write_atomic`] writes a temporary file
 //! in the target's folder, syncs it and renames it over the target.
@@ -174,11 +179,7 @@ impl<'a> StateReader<'a> {
     pub fn get_into(&mut self, out: &mut [f64]) -> Result<(), StateError> {
         let v: Vec<f64> = self.get()?;
         if v.len() != out.len() {
-            return Err(self.error(format!(
-                "{} values saved, {} expected",
-                v.len(),
-                out.len()
-            )));
+            return Err(self.error(format!("{} values saved, {} expected", v.len(), out.len())));
         }
         out.copy_from_slice(&v);
         Ok(())

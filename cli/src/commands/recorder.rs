@@ -530,10 +530,7 @@ pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
         // `seisfe check`: the recorder is validated, no file is written
         return Ok(Reply::empty());
     }
-    let keep = s
-        .checkpoint
-        .as_ref()
-        .is_some_and(|c| c.fast_forwarding());
+    let keep = s.checkpoint.as_ref().is_some_and(|c| c.fast_forwarding());
     let output = Output::create(output_path(&s.mode.out_dir, &file), precision, keep)?;
     s.recorders.push(OsRecorder {
         source,

@@ -95,7 +95,10 @@ pub(crate) struct ForceState {
 
 impl ForceState {
     /// Writes the state for a checkpoint.
-    pub(crate) fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         w.put(&(self.v, self.q))?;
         w.put(&self.kv[..])?;
         for p in &self.points {
@@ -105,7 +108,10 @@ impl ForceState {
         Ok(())
     }
     /// Reads back what [`ForceState::save_state`] wrote.
-    pub(crate) fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         (self.v, self.q) = r.get()?;
         r.get_into(&mut self.kv)?;
         for p in &mut self.points {

@@ -170,14 +170,20 @@ impl DispBeamColumn {
 }
 
 impl Element for DispBeamColumn {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.frame.save_state(w)?;
         self.stations.save_state(w)?;
         w.put(&self.q)?;
         w.put(&self.kb[..])?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.frame.restore_state(r)?;
         self.stations.restore_state(r)?;
         self.q = r.get()?;

@@ -172,7 +172,10 @@ impl ForceBeamColumn {
 }
 
 impl Element for ForceBeamColumn {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.frame.save_state(w)?;
         self.stations.save_state(w)?;
         self.trial.save_state(w)?;
@@ -180,7 +183,10 @@ impl Element for ForceBeamColumn {
         self.committed.save_state(w)?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.frame.restore_state(r)?;
         self.stations.restore_state(r)?;
         self.trial.restore_state(r)?;

@@ -29,12 +29,18 @@ pub(crate) struct Frame {
 
 impl Frame {
     /// Writes the transformation's state and the global force (checkpoints).
-    pub(crate) fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.transf.save_state(w)?;
         w.put(&self.force[..])
     }
     /// Reads back what [`Frame::save_state`] wrote.
-    pub(crate) fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.transf.restore_state(r)?;
         r.get_into(&mut self.force)
     }
@@ -158,12 +164,20 @@ pub(crate) struct Stations {
 
 impl Stations {
     /// Writes every section's state (checkpoints).
-    pub(crate) fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.sections.iter().try_for_each(|s| s.save_state(w))
     }
     /// Reads back what [`Stations::save_state`] wrote.
-    pub(crate) fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
-        self.sections.iter_mut().try_for_each(|s| s.restore_state(r))
+    pub(crate) fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.sections
+            .iter_mut()
+            .try_for_each(|s| s.restore_state(r))
     }
 
     /// One section per point, or a single section copied to every point (OpenSees

@@ -146,12 +146,24 @@ impl MrDamper {
 }
 
 impl Element for MrDamper {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
-        w.put(&(self.committed, self.trial, self.x, self.xd, self.voltage.get()))?;
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        w.put(&(
+            self.committed,
+            self.trial,
+            self.x,
+            self.xd,
+            self.voltage.get(),
+        ))?;
         w.put(&self.force[..])?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         let volts: f64;
         (self.committed, self.trial, self.x, self.xd, volts) = r.get()?;
         self.voltage.set(volts);

@@ -1,10 +1,10 @@
 //! The modified Bouc-Wen model of an MR damper (Spencer et al. 1997, Eq. 2.12-2.14) and its
 //! implicit time integration.
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, non_negative, positive};
 use seisfe_kernel::ElementError;
 use seisfe_materials::bracketed_newton;
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "MRDamper";
 const MAX_ITER: usize = 50;

@@ -19,14 +19,20 @@ pub(crate) struct SpringSet {
 
 impl SpringSet {
     /// Writes every material's state and the forces (checkpoints).
-    pub(crate) fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         for m in &self.materials {
             m.save_state(w)?;
         }
         w.put(&(self.force, self.force_c))
     }
     /// Reads back what [`SpringSet::save_state`] wrote.
-    pub(crate) fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    pub(crate) fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         for m in &mut self.materials {
             m.restore_state(r)?;
         }

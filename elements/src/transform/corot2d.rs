@@ -106,14 +106,20 @@ impl CorotTransf2d {
 }
 
 impl CoordTransform for CorotTransf2d {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         w.put(self.u.as_slice())?;
         w.put(self.u_commit.as_slice())?;
         w.put(&(self.ln, self.cs, self.v))?;
         w.put(self.b.as_slice())?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         r.get_into(self.u.as_mut_slice())?;
         r.get_into(self.u_commit.as_mut_slice())?;
         (self.ln, self.cs, self.v) = r.get()?;

@@ -374,15 +374,39 @@ impl CorotTransf3d {
 }
 
 impl CoordTransform for CorotTransf3d {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
-        w.put(&(self.qn, self.theta_n, self.u, self.u_commit, self.q_trial, self.frame, self.ln, self.v))?;
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        w.put(&(
+            self.qn,
+            self.theta_n,
+            self.u,
+            self.u_commit,
+            self.q_trial,
+            self.frame,
+            self.ln,
+            self.v,
+        ))?;
         w.put(&(self.tinv, self.dtinv))?;
         w.put(self.bu.as_slice())?;
         w.put(self.b.as_slice())?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
-        (self.qn, self.theta_n, self.u, self.u_commit, self.q_trial, self.frame, self.ln, self.v) = r.get()?;
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        (
+            self.qn,
+            self.theta_n,
+            self.u,
+            self.u_commit,
+            self.q_trial,
+            self.frame,
+            self.ln,
+            self.v,
+        ) = r.get()?;
         (self.tinv, self.dtinv) = r.get()?;
         r.get_into(self.bu.as_mut_slice())?;
         r.get_into(self.b.as_mut_slice())?;

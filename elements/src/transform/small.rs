@@ -145,13 +145,19 @@ impl<const NB: usize, const ND: usize> SmallTransf<NB, ND> {
 }
 
 impl<const NB: usize, const ND: usize> CoordTransform for SmallTransf<NB, ND> {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         w.put(self.u.as_slice())?;
         w.put(self.u_commit.as_slice())?;
         w.put(&self.v[..])?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         r.get_into(self.u.as_mut_slice())?;
         r.get_into(self.u_commit.as_mut_slice())?;
         r.get_into(&mut self.v)?;

@@ -120,7 +120,10 @@ impl SectionAggregator {
 }
 
 impl Section for SectionAggregator {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         if let Some(b) = &self.base {
             b.save_state(w)?;
         }
@@ -130,7 +133,10 @@ impl Section for SectionAggregator {
         w.put(&(&self.def, &self.committed_def, &self.res))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         if let Some(b) = &mut self.base {
             b.restore_state(r)?;
         }

@@ -66,10 +66,16 @@ impl Diagonal {
 macro_rules! diagonal_section {
     ($t:ident) => {
         impl Section for $t {
-            fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+            fn save_state(
+                &self,
+                w: &mut seisfe_kernel::snapshot::StateWriter,
+            ) -> Result<(), seisfe_kernel::snapshot::StateError> {
                 w.put(&(&self.0.def, &self.0.committed, &self.0.res))
             }
-            fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+            fn restore_state(
+                &mut self,
+                r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+            ) -> Result<(), seisfe_kernel::snapshot::StateError> {
                 (self.0.def, self.0.committed, self.0.res) = r.get()?;
                 Ok(())
             }

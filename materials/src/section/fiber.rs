@@ -44,11 +44,17 @@ macro_rules! dispatch {
 }
 
 impl UniaxialMaterial for FiberMaterial {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         dispatch!(self, m => m.save_state(w))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         dispatch!(self, m => m.restore_state(r))?;
         Ok(())
     }

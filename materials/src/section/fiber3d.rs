@@ -4,7 +4,9 @@ use super::fiber::Fiber;
 use super::fiber_set::FiberSet;
 use crate::validate::positive;
 use faer::MatMut;
-use seisfe_kernel::{check_finite, MaterialError, Response, Section, SectionCode, UniaxialMaterial};
+use seisfe_kernel::{
+    check_finite, MaterialError, Response, Section, SectionCode, UniaxialMaterial,
+};
 
 const NAME: &str = "FiberSection3d";
 const CODES: [SectionCode; 4] = [
@@ -108,14 +110,20 @@ impl FiberSection3d {
 }
 
 impl Section for FiberSection3d {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         for f in &self.set.fibers {
             f.material.save_state(w)?;
         }
         w.put(&(self.def, self.committed_def, self.res, self.k))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         for f in &mut self.set.fibers {
             f.material.restore_state(r)?;
         }

@@ -2,11 +2,11 @@
 //! implicitly (backward Euler with a safeguarded Newton iteration on `z`), and OpenSees's
 //! `BoucWen` (Haukaas's `BoucWenMaterial`, with its degradation and its Newton iteration).
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use super::root::bracketed_newton;
 use crate::validate::{finite, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "BoucWen";
 const MAX_ITER: usize = 100;

@@ -1,8 +1,8 @@
 //! Kent-Scott-Park concrete without tension (OpenSees `Concrete01`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, negative, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Concrete01";
 

@@ -1,8 +1,8 @@
 //! Kent-Scott-Park concrete with linear tension softening (OpenSees `Concrete02`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Concrete02";
 

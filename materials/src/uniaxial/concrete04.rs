@@ -1,10 +1,10 @@
 //! Popovics concrete with Karsan-Jirsa unloading and exponential tension softening (OpenSees
 //! `Concrete04`, N. Mitra 2004).
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Concrete04";
 

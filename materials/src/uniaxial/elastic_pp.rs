@@ -1,8 +1,8 @@
 //! Elastic-perfectly-plastic material (OpenSees `ElasticPP E epsyP <epsyN eps0>`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{finite, negative, positive};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "ElasticPP";
 

@@ -1,8 +1,8 @@
 //! Elastic-perfectly-plastic gap material (OpenSees `ElasticPPGap E Fy gap <eta> <damage>`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{finite, invalid, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "ElasticPPGap";
 

@@ -1,9 +1,9 @@
 //! Low-cycle fatigue failure of a wrapped material (OpenSees `Fatigue`, class
 //! `FatigueMaterial`, Uriz 2005).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{finite, invalid, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Fatigue";
 
@@ -245,12 +245,18 @@ fn sign(a: f64) -> i8 {
 }
 
 impl UniaxialMaterial for Fatigue {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.material.save_state(w)?;
         w.put(&(self.strain, self.committed, self.counter, self.failed))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.material.restore_state(r)?;
         (self.strain, self.committed, self.counter, self.failed) = r.get()?;
         Ok(())

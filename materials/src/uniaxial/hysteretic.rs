@@ -2,10 +2,10 @@
 //! `Hysteretic`, class `HystereticMaterial`, M. H. Scott's modification of Filippou's
 //! `Hyster2.f90`).
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{invalid, non_negative, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Hysteretic";
 

@@ -1,9 +1,9 @@
 //! The modified Ibarra-Medina-Krawinkler model with bilinear hysteresis (OpenSees `IMKBilin`,
 //! A. Elkady and D. Lignos's implementation, the "Nov22" code of OpenSees 3.7).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "IMKBilin";
 

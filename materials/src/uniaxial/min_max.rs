@@ -58,14 +58,30 @@ impl MinMax {
 }
 
 impl UniaxialMaterial for MinMax {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.material.save_state(w)?;
-        w.put(&(self.strain, self.trial_failed, self.committed_failed, self.committed_strain))?;
+        w.put(&(
+            self.strain,
+            self.trial_failed,
+            self.committed_failed,
+            self.committed_strain,
+        ))?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         self.material.restore_state(r)?;
-        (self.strain, self.trial_failed, self.committed_failed, self.committed_strain) = r.get()?;
+        (
+            self.strain,
+            self.trial_failed,
+            self.committed_failed,
+            self.committed_strain,
+        ) = r.get()?;
         Ok(())
     }
     fn type_name(&self) -> &'static str {

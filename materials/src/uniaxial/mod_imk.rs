@@ -2,10 +2,10 @@
 //! (OpenSees `ModIMKPeakOriented`, Lignos and Krawinkler 2011, with Ribeiro and Barbosa's
 //! `nFactor` of 2013).
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "ModIMKPeakOriented";
 

@@ -1,8 +1,8 @@
 //! Multilinear kinematic hardening (OpenSees `MultiLinear`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "MultiLinear";
 

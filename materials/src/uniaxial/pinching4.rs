@@ -1,10 +1,10 @@
 //! Quadri-linear pinched hysteresis with stiffness, strength and unloading-stiffness damage
 //! (OpenSees `Pinching4`, class `Pinching4Material`, N. Mitra and L. N. Lowes).
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{finite, invalid, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Pinching4";
 

@@ -1,8 +1,8 @@
 //! Materials in series (OpenSees `Series`, class `SeriesMaterial`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{invalid, positive};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Series";
 
@@ -118,7 +118,10 @@ fn series_initial_tangent(materials: &[Box<dyn UniaxialMaterial>]) -> f64 {
 }
 
 impl UniaxialMaterial for Series {
-    fn save_state(&self, w: &mut seisfe_kernel::snapshot::StateWriter) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         for m in &self.materials {
             m.save_state(w)?;
         }
@@ -126,7 +129,10 @@ impl UniaxialMaterial for Series {
         w.put(&self.committed)?;
         Ok(())
     }
-    fn restore_state(&mut self, r: &mut seisfe_kernel::snapshot::StateReader<'_>) -> Result<(), seisfe_kernel::snapshot::StateError> {
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
         for m in &mut self.materials {
             m.restore_state(r)?;
         }

@@ -1,8 +1,8 @@
 //! Bilinear kinematic-hardening steel with optional isotropic hardening (OpenSees `Steel01`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Steel01";
 

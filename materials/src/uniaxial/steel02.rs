@@ -1,8 +1,8 @@
 //! Giuffre-Menegotto-Pinto steel with isotropic hardening (OpenSees `Steel02`).
 
-use serde::{Deserialize, Serialize};
 use crate::validate::{finite, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Steel02";
 

@@ -1,10 +1,10 @@
 //! Menegotto-Pinto steel with Filippou's isotropic hardening and asymmetric yield (OpenSees
 //! `SteelMPF`, Kolozvari, Orakcal and Wallace 2015).
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "SteelMPF";
 

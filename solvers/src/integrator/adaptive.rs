@@ -1,9 +1,9 @@
 //! The adaptive increment shared by OpenSees's static integrators (`LoadControl dLambda
 //! numIter min max`, `DisplacementControl node dof dU numIter min max`).
 
-use serde::{Deserialize, Serialize};
 use super::invalid;
 use seisfe_kernel::AnalysisError;
+use serde::{Deserialize, Serialize};
 
 /// An increment that OpenSees rescales before each step (`LoadControl::newStep`,
 /// `DisplacementControl::newStep`): by `numIter / n_last`, `n_last` the corrections of the

@@ -6,13 +6,13 @@ mod backbone;
 mod curve;
 mod rules;
 
-use serde::{Deserialize, Serialize};
 use super::committed::Committed;
 use crate::validate::{finite, invalid, positive, require};
 use backbone::{Backbone, Bar};
 use curve::Curve;
 use rules::{slot, Trial};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "ReinforcingSteel";
 
