@@ -281,7 +281,7 @@ pub fn after_step(s: &mut Session, call_steps: usize) -> Result<(), CliError> {
     let Some((path, every)) = s.checkpoint.as_ref().and_then(|c| c.write.clone()) else {
         return Ok(());
     };
-    if s.stats.steps % every != 0 {
+    if !s.stats.steps.is_multiple_of(every) {
         return Ok(());
     }
     let start = Instant::now();

@@ -179,7 +179,8 @@ fn other_models_and_other_paths_are_refused() {
         &["--checkpoint", "run.ck", "--checkpoint-every", "10"],
     ));
     // another material: same commands, another model
-    let other = format!("source components.tcl\nmodel basic -ndm 2 -ndf 3\nspring 1 Steel02\nrun_analysis 20 {{Newmark 0.5 0.25}} 0\nanalyze 20 0.01\n");
+    let run = "run_analysis 20 {Newmark 0.5 0.25} 0\nanalyze 20 0.01\n";
+    let other = base.replace("Steel01", "Steel02") + run;
     std::fs::write(dir.join("model.tcl"), other).unwrap();
     let o = seisfe(&dir, "b", &["--resume", "run.ck"]);
     let err = String::from_utf8_lossy(&o.stderr);
