@@ -9,8 +9,8 @@ mod common;
 use common::*;
 use proptest::prelude::*;
 use seisfe_elements::{
-    ElasticSection3d, GeomTransf, ImpactRockingParams, Truss, TrussGeometry,
-    ZeroLengthImpactRocking, LineMass,
+    ElasticSection3d, GeomTransf, ImpactRockingParams, LineMass, Truss, TrussGeometry,
+    ZeroLengthImpactRocking,
 };
 use seisfe_kernel::snapshot::{StateReader, StateWriter};
 use seisfe_kernel::{Element, NodeIdx};
