@@ -341,4 +341,23 @@ impl Integrator for ControlledAlphaOs {
     fn commit(&mut self, st: &StepState, ops: &mut dyn SystemOps) {
         self.inner.commit(st, ops);
     }
+    /// The alpha-OS history and the last control force: the controllers keep nothing
+    /// across steps (their work vectors follow from each measurement), and the Woodbury
+    /// factors are formed again from the restored factorization at the next step.
+    fn save_state(
+        &self,
+        w: &mut seisfe_kernel::snapshot::StateWriter,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.inner.save_state(w)?;
+        w.put(&self.u)
+    }
+    fn restore_state(
+        &mut self,
+        r: &mut seisfe_kernel::snapshot::StateReader<'_>,
+    ) -> Result<(), seisfe_kernel::snapshot::StateError> {
+        self.inner.restore_state(r)?;
+        self.u = r.get()?;
+        self.woodbury = None;
+        Ok(())
+    }
 }

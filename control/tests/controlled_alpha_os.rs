@@ -349,3 +349,50 @@ fn folded_form_needs_a_linear_controller_and_free_dofs() {
         "{err}"
     );
 }
+
+/// A checkpoint of the controlled alpha-OS (LQR, folded form): a new model and analysis
+/// restored from the state after 40 steps go on bit for bit as the run that never stopped.
+#[test]
+fn restored_controlled_analysis_continues_bit_for_bit() {
+    let bld = ShearBuilding::table_2_2();
+    let ss = state_space(&bld);
+    let n = bld.n();
+    let analysis = || {
+        let integ = ControlledAlphaOs::new(
+            -0.1,
+            Box::new(lqr(&ss)),
+            ControlForm::Folded,
+            &dofs(n),
+            &ss,
+            Some(series()),
+        )
+        .unwrap();
+        Analysis::new(
+            AnalysisSetup::new(
+                Box::new(integ),
+                Box::new(Newton::default()),
+                Box::new(NormTest::norm_disp_incr(1e-10, 10).unwrap()),
+                Box::new(DenseLu::new()),
+            )
+            .with_numberer(Numberer::Plain),
+        )
+    };
+    let disp = |d: &Domain| -> Vec<u64> {
+        (1..=n)
+            .map(|i| d.node_disp(NodeTag(i as u32), 0).unwrap().to_bits())
+            .collect()
+    };
+    let (mut d, mut an) = (fe_building(&bld), analysis());
+    for _ in 0..40 {
+        an.step(&mut d, 0.01).unwrap();
+    }
+    let (ds, st) = (d.save_state().unwrap(), an.save_state().unwrap());
+    let (mut d2, mut an2) = (fe_building(&bld), analysis());
+    d2.restore_state(&ds).unwrap();
+    an2.restore_state(&d2, &st).unwrap();
+    for _ in 0..40 {
+        an.step(&mut d, 0.01).unwrap();
+        an2.step(&mut d2, 0.01).unwrap();
+        assert_eq!(disp(&d2), disp(&d));
+    }
+}
