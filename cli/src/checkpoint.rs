@@ -27,10 +27,13 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 /// Commands whose reply depends on the analysis: logged in every snapshot, answered from
-/// the log while fast-forwarding (`record` and `print` write the current state: skipped).
+/// the log while fast-forwarding (`record` and `print` write the current state: skipped;
+/// `modalDamping` needs the modes of `eigen`: the modal damping is restored with the
+/// domain).
 pub const REPLAYED: &[&str] = &[
     "analyze",
     "eigen",
+    "modalDamping",
     "getTime",
     "testIter",
     "testNorm",
@@ -73,8 +76,8 @@ pub struct CliSnapshot {
     pub stats: RunStats,
     /// Iterations and norm of the last step (`testIter`, `testNorm`).
     pub last_step: (usize, f64),
-    /// Mode shapes of the last `eigen`.
-    pub eigenvectors: Vec<Vec<f64>>,
+    /// Eigenvalues and mode shapes of the last `eigen`.
+    pub modes: (Vec<f64>, Vec<Vec<f64>>),
     /// Every recorder's file and state.
     pub recorders: Vec<RecorderState>,
 }
@@ -271,7 +274,7 @@ pub fn resume_call(s: &mut Session) -> Result<usize, CliError> {
     }
     s.stats = snap.stats;
     s.strategy.set_last_step(snap.last_step);
-    s.strategy.eigenvectors = snap.eigenvectors;
+    (s.strategy.eigenvalues, s.strategy.eigenvectors) = snap.modes;
     Ok(snap.call_steps)
 }
 
@@ -313,7 +316,10 @@ pub fn after_step(s: &mut Session, call_steps: usize) -> Result<(), CliError> {
         call_steps,
         stats: s.stats.clone(),
         last_step: s.strategy.last_step(),
-        eigenvectors: s.strategy.eigenvectors.clone(),
+        modes: (
+            s.strategy.eigenvalues.clone(),
+            s.strategy.eigenvectors.clone(),
+        ),
         recorders,
     };
     let bytes = snapshot::encode(model, &body).map_err(|e| error(e.to_string()))?;

@@ -164,6 +164,19 @@ fn static_stages_resume_bit_for_bit() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The modal-damping frame of the conformance suite (a static push, `remove loadPattern`,
+/// `eigen`, `modalDamping`, free vibration), resumed in the free vibration: `eigen` and
+/// `modalDamping` are replayed from the log, the modal damping restored with the domain.
+#[test]
+fn modal_damping_resumes_bit_for_bit() {
+    let conformance = Path::new(env!("CARGO_MANIFEST_DIR")).join("../conformance/scripts");
+    let script =
+        std::fs::read_to_string(conformance.join("dynamic/modal_damping_frame.tcl")).unwrap();
+    let dir = workspace("modal", &script);
+    assert_eq!(check_resume(&dir, 70), 2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// A checkpoint of one model is refused for another, and a script that takes another path
 /// than the checkpointed run is refused, each with an error that says so.
 #[test]

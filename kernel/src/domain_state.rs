@@ -2,6 +2,7 @@
 //! load factors frozen by `loadConst`, Rayleigh coefficients and every element's history.
 
 use crate::domain::Domain;
+use crate::modal_damping::ModalDamping;
 use crate::pattern::LoadPattern;
 use crate::rayleigh::Rayleigh;
 use crate::snapshot::{ComponentState, Fingerprint, StateError, StateReader, StateWriter};
@@ -17,6 +18,8 @@ pub struct DomainState {
     pub response: [Vec<f64>; 4],
     /// Rayleigh damping.
     pub rayleigh: Option<Rayleigh>,
+    /// Modal damping and how many times it was set (a reused factorization depends on it).
+    pub modal_damping: (Option<ModalDamping>, u64),
     /// Each pattern's tag and the factor `loadConst` froze (`None` for a live one).
     pub patterns: Vec<(u32, Option<f64>)>,
     /// Every element's state, in the domain's order.
@@ -85,6 +88,7 @@ impl Domain {
                 self.reaction.clone(),
             ],
             rayleigh: self.rayleigh,
+            modal_damping: (self.modal_damping.clone(), self.modal_generation),
             patterns: self
                 .patterns
                 .iter()
@@ -140,6 +144,9 @@ impl Domain {
         self.reaction.clone_from(r);
         self.time = s.time;
         self.rayleigh = s.rayleigh;
+        let (modal, generation) = &s.modal_damping;
+        self.modal_damping.clone_from(modal);
+        self.modal_generation = *generation;
         Ok(())
     }
 }

@@ -15,7 +15,7 @@ use crate::error::ModelError;
 use crate::numbering::Numberer;
 
 /// The modes of a modal damping: `2 zeta_k omega_k` and `M phi_k` (node-DOF space).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModalDamping {
     modes: Vec<(f64, Vec<f64>)>,
 }

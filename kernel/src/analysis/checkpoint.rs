@@ -19,6 +19,8 @@ pub struct FactoredMatrix {
     pub initial_stiffness: bool,
     /// Rayleigh coefficients it was formed with.
     pub rayleigh: Option<Rayleigh>,
+    /// The domain's modal-damping generation it was formed with.
+    pub modal: u64,
     /// Its values in the pattern's order.
     pub values: Vec<f64>,
 }
@@ -58,6 +60,7 @@ impl Analysis {
                 dt: k.dt,
                 initial_stiffness: k.initial_stiffness,
                 rayleigh: k.rayleigh,
+                modal: k.modal,
                 values: self.values.clone(),
             }),
         })
@@ -102,6 +105,7 @@ impl Analysis {
                 dt: f.dt,
                 initial_stiffness: f.initial_stiffness,
                 rayleigh: f.rayleigh,
+                modal: f.modal,
             });
         }
         Ok(())
