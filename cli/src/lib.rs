@@ -17,6 +17,7 @@
 mod app;
 mod build_context;
 pub mod check;
+pub mod checkpoint;
 pub mod commands;
 pub mod ensemble;
 pub mod error;

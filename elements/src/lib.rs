@@ -50,6 +50,7 @@ pub mod impact_rocking;
 mod line_mass;
 mod matrix;
 pub mod springs;
+mod state;
 pub mod timoshenko_beam;
 pub mod transform;
 pub mod truss;

@@ -115,7 +115,7 @@ fn analyse(plan: &Plan, case: &Case, cx: &Context) -> Row {
         record: false,
         registry: cx.registry.clone(),
     };
-    let (status, error) = match run_script_with(&plan.script, mode, &vars) {
+    let (status, error) = match run_script_with(&plan.script, mode, &vars, None) {
         Err(e) => (Status::Error, e),
         Ok(outcome) => {
             let mut session = outcome.session;

@@ -6,6 +6,7 @@ use super::committed::Committed;
 use super::root::bracketed_newton;
 use crate::validate::{finite, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "BoucWen";
 const MAX_ITER: usize = 100;
@@ -62,7 +63,7 @@ pub struct BoucWen {
     state: Committed<State>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     strain: f64,
     z: f64,
@@ -290,6 +291,7 @@ impl BoucWen {
 }
 
 impl UniaxialMaterial for BoucWen {
+    seisfe_kernel::serde_state!(state);
     fn type_name(&self) -> &'static str {
         NAME
     }

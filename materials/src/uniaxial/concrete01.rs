@@ -2,11 +2,12 @@
 
 use crate::validate::{invalid, negative, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "Concrete01";
 
 /// History and response of one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     min_strain: f64,
     end_strain: f64,
@@ -163,6 +164,7 @@ impl State {
 }
 
 impl UniaxialMaterial for Concrete01 {
+    seisfe_kernel::serde_state!(trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

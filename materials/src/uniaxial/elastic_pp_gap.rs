@@ -2,11 +2,12 @@
 
 use crate::validate::{finite, invalid, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "ElasticPPGap";
 
 /// Trial or committed response.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Point {
     strain: f64,
     stress: f64,
@@ -120,6 +121,7 @@ impl ElasticPPGap {
 }
 
 impl UniaxialMaterial for ElasticPPGap {
+    seisfe_kernel::serde_state!(max_elastic, min_elastic, trial, committed);
     fn type_name(&self) -> &'static str {
         NAME
     }

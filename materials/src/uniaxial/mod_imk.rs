@@ -5,6 +5,7 @@
 use super::committed::Committed;
 use crate::validate::{invalid, negative, non_negative, positive, require};
 use seisfe_kernel::{check_finite, MaterialError, UniaxialMaterial};
+use serde::{Deserialize, Serialize};
 
 const NAME: &str = "ModIMKPeakOriented";
 
@@ -59,7 +60,7 @@ pub struct ImkParameters {
 }
 
 /// All history variables of OpenSees's implementation (its names in comments).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     d: f64,
     f: f64,
@@ -753,6 +754,7 @@ impl State {
 }
 
 impl UniaxialMaterial for ModIMKPeakOriented {
+    seisfe_kernel::serde_state!(state, committed_once);
     fn type_name(&self) -> &'static str {
         NAME
     }

@@ -3,12 +3,13 @@
 
 use super::invalid;
 use seisfe_kernel::AnalysisError;
+use serde::{Deserialize, Serialize};
 
 /// An increment that OpenSees rescales before each step (`LoadControl::newStep`,
 /// `DisplacementControl::newStep`): by `numIter / n_last`, `n_last` the corrections of the
 /// previous step as OpenSees counts them, then clamped to `[min, max]`. Without the optional
 /// triple, `min = max = incr` and the increment is constant.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub(crate) struct AdaptiveIncrement {
     incr: f64,
     num_iter: f64,
