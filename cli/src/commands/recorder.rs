@@ -39,38 +39,70 @@ pub fn node_value(
     }
 }
 
-/// `v` as C's `%.{precision}g` (OpenSees's stream output).
-pub fn format_g(v: f64, precision: usize) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return if v == 0.0 { "0".into() } else { v.to_string() };
+/// Appends `v` to `out` as C's `%.{precision}g` (OpenSees's stream output): the `%e` form
+/// rounded to `precision` significant digits decides the style (exponent `X < -4` or
+/// `X >= precision`: exponential, else fixed), trailing zeros removed; no allocation.
+pub fn write_g(out: &mut String, v: f64, precision: usize) {
+    use std::fmt::Write;
+    if v == 0.0 {
+        out.push('0');
+        return;
+    }
+    if !v.is_finite() {
+        let _ = write!(out, "{v}");
+        return;
     }
     let p = precision.max(1);
-    let exp = v.abs().log10().floor() as i32;
-    let trim = |s: String| -> String {
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
+    let start = out.len();
+    // the common case formats once: the style from the exponent of `v`, kept when the
+    // rounding to `p` digits leaves that exponent unchanged
+    let estimate = v.abs().log10().floor() as i32;
+    if (-4..p as i32).contains(&estimate) {
+        let decimals = (p as i32 - 1 - estimate) as usize;
+        let _ = write!(out, "{v:.decimals$}");
+        if fixed_exponent(&out[start..]) == Some(estimate) {
+            let end = trimmed_end(out, start, out.len());
+            out.truncate(end);
+            return;
         }
-    };
-    if exp < -4 || exp >= p as i32 {
-        let s = format!("{:.*e}", p - 1, v);
-        match s.split_once('e') {
-            Some((m, e)) => {
-                let e: i32 = e.parse().unwrap_or(0);
-                format!(
-                    "{}e{}{:02}",
-                    trim(m.to_string()),
-                    if e < 0 { '-' } else { '+' },
-                    e.abs()
-                )
-            }
-            None => s,
-        }
-    } else {
-        let decimals = (p as i32 - 1 - exp).max(0) as usize;
-        trim(format!("{v:.decimals$}"))
+        out.truncate(start);
     }
+    let _ = write!(out, "{:.*e}", p - 1, v);
+    let e_at = out[start..].rfind('e').map_or(out.len(), |i| start + i);
+    let exp: i32 = out[e_at + 1..].parse().unwrap_or(0);
+    if exp < -4 || exp >= p as i32 {
+        let mantissa_end = trimmed_end(out, start, e_at);
+        out.truncate(mantissa_end);
+        let _ = write!(out, "e{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs());
+    } else {
+        out.truncate(start);
+        let decimals = (p as i32 - 1 - exp).max(0) as usize;
+        let _ = write!(out, "{v:.decimals$}");
+        let end = trimmed_end(out, start, out.len());
+        out.truncate(end);
+    }
+}
+
+/// The decimal exponent of the first significant digit of a fixed-notation number
+/// (`"-123.4"`: 2, `"0.0012"`: -3), `None` for zero.
+fn fixed_exponent(s: &str) -> Option<i32> {
+    let digits = s.trim_start_matches('-');
+    let (int, frac) = digits.split_once('.').unwrap_or((digits, ""));
+    let int = int.trim_start_matches('0');
+    if !int.is_empty() {
+        return Some(int.len() as i32 - 1);
+    }
+    frac.find(|c: char| c != '0').map(|k| -(k as i32) - 1)
+}
+
+/// The end of `out[start..end]` without the trailing zeros of its fraction (and the point
+/// when nothing is left after it).
+fn trimmed_end(out: &str, start: usize, end: usize) -> usize {
+    let s = &out[start..end];
+    if !s.contains('.') {
+        return end;
+    }
+    start + s.trim_end_matches('0').trim_end_matches('.').len()
 }
 
 /// A text output file.
@@ -79,6 +111,8 @@ pub struct Output {
     path: PathBuf,
     writer: BufWriter<File>,
     precision: usize,
+    /// The line being formatted (reused).
+    text: String,
 }
 
 impl Output {
@@ -104,15 +138,21 @@ impl Output {
             path,
             writer: BufWriter::new(file),
             precision,
+            text: String::new(),
         })
     }
 
     fn line(&mut self, values: &[f64]) -> Result<(), CliError> {
-        let text: Vec<String> = values
-            .iter()
-            .map(|&v| format_g(v, self.precision))
-            .collect();
-        writeln!(self.writer, "{}", text.join(" "))
+        self.text.clear();
+        for (k, &v) in values.iter().enumerate() {
+            if k > 0 {
+                self.text.push(' ');
+            }
+            write_g(&mut self.text, v, self.precision);
+        }
+        self.text.push('\n');
+        self.writer
+            .write_all(self.text.as_bytes())
             .and_then(|_| self.writer.flush())
             .map_err(|e| CliError::File {
                 command: "recorder".into(),
@@ -557,4 +597,45 @@ pub fn record_now(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     a.finish()?;
     record_all(s)?;
     Ok(Reply::empty())
+}
+
+#[cfg(test)]
+mod format_tests {
+    use super::write_g;
+
+    /// Against C's `printf("%.*g")` (the strings Python's `'%.*g' % (p, v)` prints),
+    /// including the values whose rounding moves the exponent (`999999.5`, `-9.99999999e-5`,
+    /// `99.99999`).
+    #[test]
+    fn write_g_formats_as_c_printf() {
+        let cases: [(f64, usize, &str); 15] = [
+            (1234567.0, 6, "1.23457e+06"),
+            (0.0001, 6, "0.0001"),
+            (0.00001234, 6, "1.234e-05"),
+            (999999.5, 6, "1e+06"),
+            (100.0, 6, "100"),
+            (-2.5, 6, "-2.5"),
+            (1e-5, 6, "1e-05"),
+            (123.456, 12, "123.456"),
+            (0.1 + 0.2, 16, "0.3"),
+            (-9.99999999e-5, 3, "-0.0001"),
+            (6.02214076e23, 12, "6.02214076e+23"),
+            (1.0 / 3.0, 12, "0.333333333333"),
+            (2f64.powi(-30), 6, "9.31323e-10"),
+            (99.99999, 5, "100"),
+            (0.0, 6, "0"),
+        ];
+        let mut out = String::new();
+        for (v, p, expected) in cases {
+            out.clear();
+            write_g(&mut out, v, p);
+            assert_eq!(out, expected, "{v} at precision {p}");
+        }
+        // appends
+        out.clear();
+        write_g(&mut out, 1.5, 6);
+        out.push(' ');
+        write_g(&mut out, -0.25, 6);
+        assert_eq!(out, "1.5 -0.25");
+    }
 }
