@@ -106,10 +106,10 @@ def block_ensemble(p, alpha, records, dt, *, restitution=None, theta0=0.0, omega
     """
     p = np.atleast_1d(np.asarray(p, dtype=float))
     n = len(p)
+    a = np.asarray(_per_system(n, alpha=alpha)["alpha"])
     if restitution is None:
-        a = np.broadcast_to(np.asarray(alpha, dtype=float), (n,))
         restitution = 1.0 - 1.5 * np.sin(a) ** 2
-    v = _per_system(n, alpha=alpha, restitution=restitution, theta0=theta0, omega0=omega0,
+    v = _per_system(n, alpha=a, restitution=restitution, theta0=theta0, omega0=omega0,
                     motion=np.asarray(motion, dtype=np.int64))
     r = _seisfe.block_ensemble(
         p.tolist(), v["alpha"], v["restitution"], v["theta0"], v["omega0"], v["motion"],

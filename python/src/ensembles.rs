@@ -18,12 +18,12 @@ use std::sync::mpsc;
 use std::time::Duration;
 
 /// The error of an ensemble (names the system or option), as `SeisfeError`.
-fn ensemble_err(e: EnsembleError) -> PyErr {
+pub(crate) fn ensemble_err(e: EnsembleError) -> PyErr {
     SeisfeError::new_err(e.to_string())
 }
 
 /// The motion set of `records` (each sampled at `dt`, m/s²).
-fn motion_set(dt: f64, records: Vec<Vec<f64>>) -> PyResult<MotionSet> {
+pub(crate) fn motion_set(dt: f64, records: Vec<Vec<f64>>) -> PyResult<MotionSet> {
     let mut set = MotionSet::new(dt).map_err(ensemble_err)?;
     for (i, r) in records.into_iter().enumerate() {
         let gm = GroundMotion::new(dt, r, Units::MetersPerSecondSquared)
@@ -223,26 +223,7 @@ fn block_ensemble<'py>(
     let r = run_detached(py, &control, progress, progress_interval, || {
         b.run(&ensemble)
     })?;
-    let d = PyDict::new(py);
-    d.set_item("peak", r.peak)?;
-    d.set_item("peak_time", r.peak_time)?;
-    d.set_item("overturned", r.overturned)?;
-    d.set_item("overturn_time", r.overturn_time)?;
-    d.set_item("impacts", r.impacts)?;
-    d.set_item("final_theta", r.final_theta)?;
-    d.set_item("final_omega", r.final_omega)?;
-    d.set_item("final_at_rest", r.final_at_rest)?;
-    d.set_item("alpha", r.alpha)?;
-    let histories: Vec<_> = r
-        .histories
-        .into_iter()
-        .map(|h| (h.system, h.t, h.theta, h.omega))
-        .collect();
-    d.set_item("histories", histories)?;
-    d.set_item("backend", r.backend)?;
-    d.set_item("precision", format!("{:?}", r.precision))?;
-    d.set_item("n_steps", ensemble.n_steps())?;
-    Ok(d)
+    block_dict(py, r, ensemble.n_steps())
 }
 
 /// Deformable column-foundations (Eq. 4.11-4.27): per system `m, m_b, I_bc, H, b, wn, xi, g`,
@@ -314,22 +295,7 @@ fn column_ensemble<'py>(
     let r = run_detached(py, &control, progress, progress_interval, || {
         b.run_columns(&ensemble)
     })?;
-    let d = PyDict::new(py);
-    d.set_item("peak_theta", r.peak_theta)?;
-    d.set_item("peak_theta_time", r.peak_theta_time)?;
-    d.set_item("peak_drift", r.peak_drift)?;
-    d.set_item("peak_drift_time", r.peak_drift_time)?;
-    d.set_item("overturned", r.overturned)?;
-    d.set_item("overturn_time", r.overturn_time)?;
-    d.set_item("impacts", r.impacts)?;
-    d.set_item("final_state", r.final_state)?;
-    d.set_item("final_in_contact", r.final_in_contact)?;
-    d.set_item("alpha", r.alpha)?;
-    d.set_item("height", r.height)?;
-    d.set_item("backend", r.backend)?;
-    d.set_item("precision", format!("{:?}", r.precision))?;
-    d.set_item("n_steps", ensemble.n_steps())?;
-    Ok(d)
+    column_dict(py, r, ensemble.n_steps())
 }
 
 /// Wobbling podiums (Eq. 4.39-4.42): per system `b, h, γ, g`, the band fraction, the x and
@@ -383,6 +349,69 @@ fn podium_ensemble<'py>(
     let r = run_detached(py, &control, progress, progress_interval, || {
         ensemble.run(&b)
     })?;
+    podium_dict(py, &r, b.describe(), ensemble.n_steps())
+}
+
+/// The fields of a block ensemble's result as lists.
+pub(crate) fn block_dict(
+    py: Python<'_>,
+    r: seisfe_gpu::EnsembleResult,
+    n_steps: usize,
+) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("peak", r.peak)?;
+    d.set_item("peak_time", r.peak_time)?;
+    d.set_item("overturned", r.overturned)?;
+    d.set_item("overturn_time", r.overturn_time)?;
+    d.set_item("impacts", r.impacts)?;
+    d.set_item("final_theta", r.final_theta)?;
+    d.set_item("final_omega", r.final_omega)?;
+    d.set_item("final_at_rest", r.final_at_rest)?;
+    d.set_item("alpha", r.alpha)?;
+    let histories: Vec<_> = r
+        .histories
+        .into_iter()
+        .map(|h| (h.system, h.t, h.theta, h.omega))
+        .collect();
+    d.set_item("histories", histories)?;
+    d.set_item("backend", r.backend)?;
+    d.set_item("precision", format!("{:?}", r.precision))?;
+    d.set_item("n_steps", n_steps)?;
+    Ok(d)
+}
+
+
+/// The fields of a column ensemble's result as lists.
+pub(crate) fn column_dict(
+    py: Python<'_>,
+    r: seisfe_gpu::ColumnResult,
+    n_steps: usize,
+) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("peak_theta", r.peak_theta)?;
+    d.set_item("peak_theta_time", r.peak_theta_time)?;
+    d.set_item("peak_drift", r.peak_drift)?;
+    d.set_item("peak_drift_time", r.peak_drift_time)?;
+    d.set_item("overturned", r.overturned)?;
+    d.set_item("overturn_time", r.overturn_time)?;
+    d.set_item("impacts", r.impacts)?;
+    d.set_item("final_state", r.final_state)?;
+    d.set_item("final_in_contact", r.final_in_contact)?;
+    d.set_item("alpha", r.alpha)?;
+    d.set_item("height", r.height)?;
+    d.set_item("backend", r.backend)?;
+    d.set_item("precision", format!("{:?}", r.precision))?;
+    d.set_item("n_steps", n_steps)?;
+    Ok(d)
+}
+
+/// The fields of a podium ensemble's result as lists.
+pub(crate) fn podium_dict<'py>(
+    py: Python<'py>,
+    r: &[seisfe_gpu::PodiumResult],
+    backend: String,
+    n_steps: usize,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("peak_tilt", r.iter().map(|p| p.peak_tilt).collect::<Vec<_>>())?;
     d.set_item("peak_time", r.iter().map(|p| p.peak_time).collect::<Vec<_>>())?;
@@ -401,8 +430,8 @@ fn podium_ensemble<'py>(
             .map(|p| p.overturned.unwrap_or(f64::NAN))
             .collect::<Vec<_>>(),
     )?;
-    d.set_item("backend", b.describe())?;
-    d.set_item("n_steps", ensemble.n_steps())?;
+    d.set_item("backend", backend)?;
+    d.set_item("n_steps", n_steps)?;
     Ok(d)
 }
 

@@ -3,15 +3,17 @@
 //! The extension module `seisfe._seisfe` behind the Python package `seisfe` (`python/seisfe`,
 //! built by maturin from `python/pyproject.toml`):
 //!
-//! * [`session::Session`]: the OpenSees session of the Tcl front end (`seisfe_cli::Session`,
+//! * `session::Session`: the OpenSees session of the Tcl front end (`seisfe_cli::Session`,
 //!   its command table and registry), one command at a time as words; `seisfe.opensees`
 //!   turns OpenSeesPy's calls into those words and the replies into numbers;
-//! * [`ensembles`]: the rigid-block, column-foundation and podium ensembles of `seisfe-gpu`
+//! * `ensembles`: the rigid-block, column-foundation and podium ensembles of `seisfe-gpu`
 //!   (Cpu and Wgpu backends), run without the GIL, with progress and cancel;
-//! * [`analytical`]: the rocking crate's single-system solvers, time histories as arrays.
+//! * `analytical`: the rocking crate's single-system solvers, time histories as arrays;
+//! * `reference`: the same ensemble runs built in Rust alone, for the test suite.
 
 mod analytical;
 mod ensembles;
+mod reference;
 mod session;
 
 use pyo3::prelude::*;
@@ -31,5 +33,6 @@ fn _seisfe(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(session::commands, m)?)?;
     ensembles::register(m)?;
     analytical::register(m)?;
+    reference::register(m)?;
     Ok(())
 }
