@@ -28,6 +28,7 @@ G = 9.81
 __all__ = [
     "G",
     "SeisfeError",
+    "read_record",
     "block_from_dimensions",
     "block_ensemble",
     "column_ensemble",
@@ -36,6 +37,13 @@ __all__ = [
     "column",
     "podium",
 ]
+
+
+def read_record(path):
+    """``(dt, accel)`` of a record file (PEER AT2 and the other formats seisfe reads), the
+    accelerations in m/s^2 as an array."""
+    dt, acc = _seisfe.read_record(str(path))
+    return dt, np.asarray(acc)
 
 
 def block_from_dimensions(b, h, g=G):

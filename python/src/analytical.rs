@@ -188,8 +188,18 @@ fn podium<'py>(
     Ok(d)
 }
 
-/// Adds the single-system solvers to the module.
+/// A ground-motion record file (PEER AT2, or any format `seisfe_motions::read_record`
+/// detects): `(dt, accelerations in m/s²)`.
+#[pyfunction]
+fn read_record(path: &str) -> PyResult<(f64, Vec<f64>)> {
+    let gm = seisfe_motions::read_record(path)
+        .map_err(|e| SeisfeError::new_err(format!("{path}: {e}")))?;
+    Ok((gm.dt(), gm.accelerations_si()))
+}
+
+/// Adds the single-system solvers and the record reader to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(read_record, m)?)?;
     m.add_function(wrap_pyfunction!(rigid_block, m)?)?;
     m.add_function(wrap_pyfunction!(column, m)?)?;
     m.add_function(wrap_pyfunction!(podium, m)?)?;
