@@ -489,6 +489,11 @@ impl Domain {
         })
     }
 
+    /// The load pattern with tag `tag`, if any.
+    pub fn pattern(&self, tag: u32) -> Option<&LoadPattern> {
+        self.patterns.iter().find(|p| p.tag() == tag)
+    }
+
     /// Adds a load pattern; its tag must be unique.
     pub fn add_pattern(&mut self, pattern: LoadPattern) -> Result<(), ModelError> {
         if self.patterns.iter().any(|p| p.tag() == pattern.tag()) {

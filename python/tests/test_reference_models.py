@@ -84,3 +84,38 @@ def test_frame_modal_pdelta_periods_and_roof_match_opensees(tmp_path):
     assert d < 0.01 * peak, f"roof off by {d} (peak {peak})"
     # the single analyze(2000) call ends where the loop ends
     assert abs(ours["single_call"]["roof_disp_end"] - ours["roof_disp_end"]) < 1e-9
+
+
+def test_fiber_cyclic_base_shear_matches_opensees(tmp_path):
+    variants = ("force", "disp_legendre3")
+    work = run_case("fiber_cyclic", tmp_path, env={"VARIANTS": ",".join(variants)})
+    for v in variants:
+        h, ref = read_csv(data_path(f"reference/fiber_cyclic/out/{v}_cyclic.csv"))
+        h2, ours = read_csv(work / "out" / f"{v}_cyclic.csv")
+        assert h2 == h and ours.shape == ref.shape, v
+        d, _ = max_diff(column(h2, ours, "u_top_in"), column(h, ref, "u_top_in"))
+        assert d < 1e-9, f"{v}: top displacement differs from the protocol by {d}"
+        # cli/tests/reference_scripts.rs: base shear within 2 % of the peak at every step
+        d, peak = max_diff(column(h2, ours, "base_shear_kip"), column(h, ref, "base_shear_kip"))
+        assert d < 0.02 * peak, f"{v}: base shear off by {d} (peak {peak})"
+        # the lateral load (getLoadFactor of the DisplacementControl pattern) equals the base
+        # shear to < 1e-3 kip, as in OpenSees (reference/README.md)
+        d, _ = max_diff(column(h2, ours, "lateral_load_kip"), column(h2, ours, "base_shear_kip"))
+        assert d < 1e-3, f"{v}: load factor and base shear differ by {d} kip"
+
+
+# materials/tests/opensees_reference.rs: stress and tangent relative to their peaks
+MATERIAL_TOL = {"steel01": 1e-9, "elasticpp": 1e-9, "steel02_no5": 1e-6, "steel02_no11": 1e-6,
+                "steel02_iso": 1e-6, "concrete02_confined": 1e-6, "concrete02_unconfined": 1e-6}
+
+
+def test_materials_match_opensees(tmp_path):
+    work = run_case("materials", tmp_path)
+    for name, tol in MATERIAL_TOL.items():
+        _, ref = read_csv(data_path(f"reference/materials/out/{name}.csv"))
+        _, ours = read_csv(work / "out" / f"{name}.csv")
+        assert ours.shape == ref.shape, name
+        assert np.max(np.abs(ours[:, 0] - ref[:, 0])) < 1e-15
+        for j, what in ((1, "stress"), (2, "tangent")):
+            d, peak = max_diff(ours[:, j], ref[:, j])
+            assert d <= tol * peak, f"{name}: {what} off by {d / peak:e} of the peak"

@@ -129,6 +129,20 @@ pub fn reactions(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     Ok(Reply::empty())
 }
 
+/// `getLoadFactor patternTag`: the load factor of a plain pattern at the current time (its
+/// series, or the value `loadConst` froze; 0 for `UniformExcitation`), as OpenSees's
+/// `LoadPattern::getLoadFactor` after the last step.
+pub fn load_factor(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    let tag = a.tag("patternTag")?;
+    a.finish()?;
+    s.flush_pattern()?;
+    let d = s.domain("getLoadFactor")?;
+    let p = d
+        .pattern(tag)
+        .ok_or_else(|| a.error(format!("no load pattern with tag {tag}")))?;
+    Ok(Reply::Value(format!("{}", p.plain_factor(d.time()))))
+}
+
 /// `remove element tag`, `remove loadPattern tag`, `remove recorders`.
 pub fn remove(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     let what = a.word("type")?;

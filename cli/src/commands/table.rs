@@ -447,6 +447,13 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
         run: info::ele_tags,
     },
     Command {
+        name: "getLoadFactor",
+        usage: "`patternTag`: the pattern's load factor at the current time",
+        not_yet: "",
+        block: false,
+        run: query::load_factor,
+    },
+    Command {
         name: "initialize",
         usage: "records the current state once, as OpenSees",
         not_yet: "",

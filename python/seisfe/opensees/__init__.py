@@ -189,6 +189,10 @@ _RETURNS = {
     "nodeReaction": _scalar_or_list(2),
     "nodeCoord": _scalar_or_list(2),
     "nodeEigenvector": _scalar_or_list(3),
+    "getLoadFactor": lambda r, a: float(r),
+    "getStrain": lambda r, a: float(r),
+    "getStress": lambda r, a: float(r),
+    "getTangent": lambda r, a: float(r),
 }
 
 # Front-end commands under another name in OpenSeesPy (`print` would shadow the builtin).
