@@ -167,7 +167,11 @@ fn podium<'py>(
     let p = Podium::new(b, h, gamma).map_err(rocking_err)?;
     let n = accel_x.len();
     let gx = record("podium accel_x", dt, accel_x)?;
-    let gy = record("podium accel_y", dt, accel_y.unwrap_or_else(|| vec![0.0; n]))?;
+    let gy = record(
+        "podium accel_y",
+        dt,
+        accel_y.unwrap_or_else(|| vec![0.0; n]),
+    )?;
     let opts = options(&gx, t_end, output_dt, rtol, atol, overturn_angle);
     let band = band_fraction * p.alpha();
     let r = py

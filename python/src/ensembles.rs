@@ -157,7 +157,9 @@ fn run_detached<R: Send>(
             }
             Ok(r)
         }
-        None => Err(SeisfeError::new_err("ensemble run: the worker thread panicked")),
+        None => Err(SeisfeError::new_err(
+            "ensemble run: the worker thread panicked",
+        )),
     }
 }
 
@@ -380,7 +382,6 @@ pub(crate) fn block_dict(
     Ok(d)
 }
 
-
 /// The fields of a column ensemble's result as lists.
 pub(crate) fn column_dict(
     py: Python<'_>,
@@ -413,8 +414,14 @@ pub(crate) fn podium_dict<'py>(
     n_steps: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("peak_tilt", r.iter().map(|p| p.peak_tilt).collect::<Vec<_>>())?;
-    d.set_item("peak_time", r.iter().map(|p| p.peak_time).collect::<Vec<_>>())?;
+    d.set_item(
+        "peak_tilt",
+        r.iter().map(|p| p.peak_tilt).collect::<Vec<_>>(),
+    )?;
+    d.set_item(
+        "peak_time",
+        r.iter().map(|p| p.peak_time).collect::<Vec<_>>(),
+    )?;
     d.set_item(
         "peak_displacement",
         r.iter().map(|p| p.peak_displacement).collect::<Vec<_>>(),

@@ -2,9 +2,9 @@
 
 use crate::SeisfeError;
 use pyo3::prelude::*;
-use seisfe_cli::commands::table::COMMANDS;
 use seisfe::kernel::UniaxialMaterial;
 use seisfe_cli::args::Args;
+use seisfe_cli::commands::table::COMMANDS;
 use seisfe_cli::{CliError, Registry, Reply, RunMode};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -75,20 +75,27 @@ impl Session {
         if a.command() == "testUniaxialMaterial" {
             let tag = a.tag("matTag")?;
             a.finish()?;
-            let m = self.inner.materials.get(&tag).ok_or_else(|| {
-                a.error(format!("no uniaxialMaterial with tag {tag}"))
-            })?;
+            let m = self
+                .inner
+                .materials
+                .get(&tag)
+                .ok_or_else(|| a.error(format!("no uniaxialMaterial with tag {tag}")))?;
             self.test_material = Some(dyn_clone::clone_box(&**m));
             return Ok(String::new());
         }
         let command = a.command().to_string();
-        let m = self.test_material.as_mut().ok_or_else(|| {
-            a.error("no material under test (call testUniaxialMaterial first)")
-        })?;
+        let m = self
+            .test_material
+            .as_mut()
+            .ok_or_else(|| a.error("no material under test (call testUniaxialMaterial first)"))?;
         let value = match command.as_str() {
             "setStrain" => {
                 let strain = a.f64("strain")?;
-                let rate = if a.is_empty() { 0.0 } else { a.f64("strainRate")? };
+                let rate = if a.is_empty() {
+                    0.0
+                } else {
+                    a.f64("strainRate")?
+                };
                 a.finish()?;
                 m.set_trial(strain, rate)
                     .map_err(|source| CliError::Material { command, source })?;

@@ -12,6 +12,11 @@ import numpy as np
 from conftest import column, data_path, max_diff, read_csv, run_case
 
 
+def report(case, what, d, peak):
+    """Prints the agreement (pytest -s shows it; python/README.md quotes it)."""
+    print(f"{case}: {what}: max |seisfe - OpenSees| = {d:.3e} ({d / peak:.2e} of the peak {peak:.4g})")
+
+
 def load(path):
     with open(path) as f:
         return json.load(f)
@@ -32,6 +37,9 @@ def test_shear8_peak_drifts_and_periods_match_opensees(tmp_path):
         h2, r2 = read_csv(work / "out" / f"{v}_floor_disp.csv")
         assert h == h2 and r.shape == r2.shape
         d, peak = max_diff(r2[:, 1:], r[:, 1:])
+        report(f"shear8 {v}", "floor displacements", d, peak)
+        rel = np.max(np.abs(np.array(a["peak_drift_cm"]) / np.array(b["peak_drift_cm"]) - 1))
+        print(f"shear8 {v}: peak story drifts within {rel:.2e}")
         assert d < 0.01 * peak, f"{v}: floor displacement off by {d} (peak {peak})"
 
 
@@ -45,6 +53,7 @@ def test_rock_sm_rotation_matches_opensees(tmp_path):
     # cli/tests/reference_scripts.rs: rotation and spring moment within 1 % of the peak
     for name in ("theta_base", "M_spring"):
         d, peak = max_diff(column(h2, ours, name), column(h, ref, name))
+        report("rock_sm", name, d, peak)
         assert d < 0.01 * peak, f"{name} off by {d} (peak {peak})"
 
 
@@ -65,6 +74,7 @@ def test_rock_drb_rotation_matches_opensees_to_first_impact(tmp_path):
     # cli/tests/reference_scripts.rs: rotation and uplift within 1 % of the peak to the impact
     for name in ("theta_base", "v_base"):
         d, peak = max_diff(column(h2, ours, name)[window], column(h, ref, name)[window])
+        report(f"rock_drb {v} to the first impact", name, d, peak)
         assert d < 0.01 * peak, f"{name} off by {d} (peak {peak})"
 
 
@@ -81,6 +91,7 @@ def test_frame_modal_pdelta_periods_and_roof_match_opensees(tmp_path):
     h2, r2 = read_csv(work / "out" / f"{v}.csv")
     assert h2 == h and r2.shape == r.shape
     d, peak = max_diff(column(h2, r2, "u_roof"), column(h, r, "u_roof"))
+    report(f"frame_modal_pdelta {v}", "roof displacement", d, peak)
     assert d < 0.01 * peak, f"roof off by {d} (peak {peak})"
     # the single analyze(2000) call ends where the loop ends
     assert abs(ours["single_call"]["roof_disp_end"] - ours["roof_disp_end"]) < 1e-9
@@ -97,6 +108,7 @@ def test_fiber_cyclic_base_shear_matches_opensees(tmp_path):
         assert d < 1e-9, f"{v}: top displacement differs from the protocol by {d}"
         # cli/tests/reference_scripts.rs: base shear within 2 % of the peak at every step
         d, peak = max_diff(column(h2, ours, "base_shear_kip"), column(h, ref, "base_shear_kip"))
+        report(f"fiber_cyclic {v}", "base shear", d, peak)
         assert d < 0.02 * peak, f"{v}: base shear off by {d} (peak {peak})"
         # the lateral load (getLoadFactor of the DisplacementControl pattern) equals the base
         # shear to < 1e-3 kip, as in OpenSees (reference/README.md)
@@ -118,4 +130,5 @@ def test_materials_match_opensees(tmp_path):
         assert np.max(np.abs(ours[:, 0] - ref[:, 0])) < 1e-15
         for j, what in ((1, "stress"), (2, "tangent")):
             d, peak = max_diff(ours[:, j], ref[:, j])
+            report(f"materials {name}", what, d, peak)
             assert d <= tol * peak, f"{name}: {what} off by {d / peak:e} of the peak"
