@@ -229,6 +229,9 @@ fn run(
             start.elapsed().as_secs_f64()
         );
     }
+    if let Some(f) = st.failure.as_ref().filter(|_| st.last_failed) {
+        eprintln!("summary: the analysis gave up at {f}");
+    }
     ExitCode::from(code)
 }
 

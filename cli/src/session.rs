@@ -5,6 +5,8 @@ use crate::args::Args;
 use crate::commands::table::COMMANDS;
 use crate::commands::{analysis, element, load, material, recorder};
 use crate::error::CliError;
+use crate::failure::FailureReport;
+use crate::provenance::Provenance;
 use crate::recording::Recording;
 use seisfe::kernel::{Domain, NodalLoad, Section, TimeSeries, UniaxialMaterial};
 use seisfe_registry::Registry;
@@ -59,6 +61,8 @@ pub struct RunStats {
     pub failed_calls: usize,
     /// Whether the last `analyze` call failed.
     pub last_failed: bool,
+    /// The last step that failed, with every attempt at it.
+    pub failure: Option<FailureReport>,
 }
 
 /// How the script is run.
@@ -122,6 +126,8 @@ pub struct Session {
     pub recording: Option<Recording>,
     /// Checkpoints written or resumed from (`seisfe run --checkpoint` / `--resume`).
     pub checkpoint: Option<crate::checkpoint::Checkpointing>,
+    /// The materials and sections each element and section was built from.
+    pub provenance: Provenance,
     notes: BTreeSet<String>,
 }
 
@@ -147,6 +153,7 @@ impl Session {
             strategy: analysis::Strategy::default(),
             stats: RunStats::default(),
             checkpoint: None,
+            provenance: Provenance::default(),
             notes: BTreeSet::new(),
         }
     }

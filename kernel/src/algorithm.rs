@@ -85,5 +85,6 @@ pub fn not_converged(
             test.name(),
             test.norms().last().copied().unwrap_or(f64::NAN)
         ),
+        unbalance: None,
     }
 }

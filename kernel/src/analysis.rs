@@ -199,6 +199,28 @@ fn solver_error(asm: &Assembler, domain: &Domain, time: f64, e: SolveError) -> A
     }
 }
 
+/// `e` with the [`Unbalance`](crate::diagnosis::Unbalance) of the current trial state when
+/// it is a [`AnalysisError::NotConverged`] (the residual is evaluated once more for it).
+fn with_unbalance(e: AnalysisError, view: &mut View<'_>, residual: &mut [f64]) -> AnalysisError {
+    match e {
+        AnalysisError::NotConverged {
+            time,
+            attempts,
+            unbalance: None,
+        } => {
+            let unbalance = view.residual(residual).ok().and_then(|()| {
+                crate::diagnosis::locate(view.ops.domain, &view.ops.asm.dofs, residual)
+            });
+            AnalysisError::NotConverged {
+                time,
+                attempts,
+                unbalance: unbalance.map(Box::new),
+            }
+        }
+        other => other,
+    }
+}
+
 impl SystemOps for Ops<'_> {
     fn solve(&mut self, b: &mut [f64]) -> Result<(), AnalysisError> {
         let t = self.time;
@@ -455,6 +477,7 @@ impl Analysis {
             };
             test.start();
             alg.solve_step(&mut view, test.as_mut())
+                .map_err(|e| with_unbalance(e, &mut view, &mut residual))
         };
         let result = result.and_then(|stats| {
             view.integrator.commit(view.st, &mut view.ops);
@@ -516,6 +539,7 @@ impl Analysis {
             1
         };
         let mut failures = Vec::new();
+        let mut last_unbalance = None;
         for which in 0..n_alg {
             match self.attempt(domain, which, dt) {
                 Ok(stats) => {
@@ -533,9 +557,14 @@ impl Analysis {
                     }
                     return Ok(stats);
                 }
-                Err(AnalysisError::NotConverged { attempts, .. }) => {
+                Err(AnalysisError::NotConverged {
+                    attempts,
+                    unbalance,
+                    ..
+                }) => {
                     self.revert(domain);
                     failures.push(attempts);
+                    last_unbalance = unbalance;
                 }
                 Err(e @ (AnalysisError::Element { .. } | AnalysisError::NonFinite { .. })) => {
                     self.revert(domain);
@@ -550,6 +579,7 @@ impl Analysis {
         Err(AnalysisError::NotConverged {
             time: self.target_time,
             attempts: failures.join("; "),
+            unbalance: last_unbalance,
         })
     }
 
@@ -562,7 +592,7 @@ impl Analysis {
     ) -> Result<StepStats, AnalysisError> {
         match self.step_with_algorithms(domain, dt, events) {
             Ok(s) => Ok(s),
-            Err(AnalysisError::NotConverged { time, attempts })
+            Err(AnalysisError::NotConverged { time, attempts, .. })
                 if depth < self.setup.policy.max_halvings =>
             {
                 events.push(FallbackEvent {

@@ -1,6 +1,7 @@
 //! Errors of model building and analysis. Each names the object (node, element, DOF), and
 //! for analysis failures the time, the algorithm tried, the iterations and the last norm.
 
+use crate::diagnosis::Unbalance;
 use crate::element::ElementError;
 use crate::linear::SolveError;
 use crate::material::MaterialError;
@@ -110,12 +111,15 @@ pub enum AnalysisError {
         integrator: &'static str,
     },
     /// A step that did not converge with any algorithm of the fallback policy.
-    #[error("step to time {time} did not converge: {attempts}")]
+    #[error("step to time {time} did not converge: {attempts}{}", unbalance_note(.unbalance))]
     NotConverged {
         /// Target time of the step.
         time: f64,
         /// Every attempt, e.g. "Newton: 50 iterations, last norm 3.1e-4; KrylovNewton: ...".
         attempts: String,
+        /// Where the unbalance of the last attempt's final trial state concentrates (`None`
+        /// when it could not be evaluated).
+        unbalance: Option<Box<Unbalance>>,
     },
     /// A NaN or infinite value appeared in the solution.
     #[error("non-finite value in {what} at time {time}")]
@@ -141,4 +145,12 @@ pub enum AnalysisError {
         /// The I/O error.
         message: String,
     },
+}
+
+/// `"; <unbalance>"`, or nothing.
+fn unbalance_note(unbalance: &Option<Box<Unbalance>>) -> String {
+    unbalance
+        .as_ref()
+        .map(|u| format!("; {u}"))
+        .unwrap_or_default()
 }

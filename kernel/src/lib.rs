@@ -36,6 +36,7 @@ pub mod algorithm;
 pub mod analysis;
 pub mod assembler;
 pub mod constraint;
+pub mod diagnosis;
 pub mod dof_map;
 pub mod domain;
 pub mod domain_state;
@@ -64,6 +65,7 @@ pub use analysis::{
 };
 pub use assembler::{Assembler, TangentCoefficients};
 pub use constraint::{MpConstraint, SpKind};
+pub use diagnosis::Unbalance;
 pub use domain::Domain;
 pub use domain_state::DomainState;
 pub use eigen::{EigenAnalysis, Modes};

@@ -5,6 +5,7 @@
 use crate::args::Args;
 use crate::commands::recorder::record_all;
 use crate::error::{CliError, Context};
+use crate::failure::record_failure;
 use crate::session::{Reply, Session};
 use seisfe::kernel::{
     Algorithm, Analysis, AnalysisError, AnalysisSetup, ConvergenceTest, EigenAnalysis, EigenSolver,
@@ -384,8 +385,19 @@ pub fn strategy_command(s: &mut Session, a: &mut Args, name: &str) -> Result<Rep
     Ok(Reply::empty())
 }
 
-fn failure(s: &mut Session, e: &AnalysisError) -> Reply {
-    eprintln!("WARNING analyze: {e}");
+/// Reports the failed step `k + 1` of `n` of this call (the step after the committed ones)
+/// and records it for the run summary.
+fn failure(s: &mut Session, e: &AnalysisError, k: usize, n: usize) -> Reply {
+    let algorithm = s
+        .strategy
+        .algorithm
+        .as_ref()
+        .map_or_else(|| "Newton".to_string(), |w| w.join(" "));
+    let report = record_failure(s, s.stats.steps + 1, &algorithm, e);
+    eprintln!(
+        "WARNING analyze: gave up at step {} of this call ({n} asked), {report}",
+        k + 1
+    );
     s.stats.failed_calls += 1;
     s.stats.last_failed = true;
     Reply::Value("-3".into())
@@ -444,7 +456,7 @@ pub fn analyze(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             Err(AnalysisError::InvalidParameter { object, reason }) => {
                 return Err(CliError::input(&object, reason))
             }
-            Err(e) => return Ok(failure(s, &e)),
+            Err(e) => return Ok(failure(s, &e, k, n)),
         }
     }
     s.stats.last_failed = false;

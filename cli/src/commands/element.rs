@@ -96,6 +96,7 @@ pub fn element(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             format!("unknown or unsupported element type '{kind}'"),
         )
     })?;
+    s.provenance.start();
     let e = (entry.build)(s, a, tag)?;
     a.finish()?;
     let cmd = a.command().to_string();
@@ -105,5 +106,6 @@ pub fn element(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             command: cmd,
             source,
         })?;
+    s.provenance.finish_element(tag);
     Ok(Reply::empty())
 }

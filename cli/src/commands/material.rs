@@ -3,6 +3,7 @@
 
 use crate::args::Args;
 use crate::error::{CliError, Context};
+use crate::provenance::Part;
 use crate::session::{Reply, Session};
 use seisfe::kernel::{Section, UniaxialMaterial};
 use seisfe::materials::{Fiber, FiberSection2d, FiberSection3d, Layer, Patch};
@@ -29,6 +30,7 @@ pub fn material_by_tag(
         CliError::input(command, format!("uniaxialMaterial {tag} is not defined"))
     })?;
     s.used_materials.insert(tag);
+    s.provenance.used(Part::Material(tag));
     Ok(m)
 }
 
@@ -44,6 +46,7 @@ pub fn section_by_tag(
         .cloned()
         .ok_or_else(|| CliError::input(command, format!("section {tag} is not defined")))?;
     s.used_sections.insert(tag);
+    s.provenance.used(Part::Section(tag));
     Ok(m)
 }
 
@@ -93,10 +96,12 @@ pub fn section(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
             format!("unknown or unsupported section type '{kind}'"),
         )
     })?;
+    s.provenance.start();
     match (entry.build)(s, a)? {
         SectionDef::Built(sec) => {
             a.finish()?;
             insert_section(s, a, tag, sec)?;
+            s.provenance.finish_section(tag);
             Ok(Reply::empty())
         }
         SectionDef::Fibers { gj, body } => {
@@ -203,5 +208,6 @@ pub fn finish_fiber_section(s: &mut Session) -> Result<(), CliError> {
     if s.sections.insert(p.tag, sec).is_some() {
         return Err(CliError::input(&cmd, "section is already defined"));
     }
+    s.provenance.finish_section(p.tag);
     Ok(())
 }

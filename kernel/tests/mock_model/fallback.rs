@@ -97,7 +97,7 @@ fn too_few_halvings_fail_and_leave_the_domain_as_committed() {
         let mut d = brittle_bar();
         let mut analysis = Analysis::new(load_control(100.0, halvings(max_halvings)));
         match analysis.step(&mut d, 1.0) {
-            Err(AnalysisError::NotConverged { time, attempts }) => {
+            Err(AnalysisError::NotConverged { time, attempts, .. }) => {
                 // the last attempt was the smallest step allowed: 100 / 2^max_halvings
                 assert_eq!(time, 100.0 / f64::from(1 << max_halvings));
                 assert!(attempts.contains("element 1"), "{attempts}");
