@@ -65,7 +65,8 @@ impl TryFrom<RawGroundMotion> for GroundMotion {
 }
 
 impl GroundMotion {
-    /// A record with time step `dt` (> 0) and samples `accel` (non-empty, all finite) in `units`.
+    /// A record with time step `dt` (> 0) and samples `accel` (non-empty, all finite, also
+    /// once converted to m/s²) in `units`.
     pub fn new(dt: f64, accel: Vec<f64>, units: Units) -> Result<Self, MotionError> {
         positive("GroundMotion", "dt", dt)?;
         if accel.is_empty() {
@@ -77,6 +78,15 @@ impl GroundMotion {
             ));
         }
         finite_samples("GroundMotion", &accel)?;
+        let factor = units.to_si_factor();
+        if let Some(i) = accel.iter().position(|a| !(a * factor).is_finite()) {
+            return Err(MotionError::invalid(
+                "GroundMotion",
+                format!("acceleration sample {i}"),
+                accel[i],
+                "is not finite in m/s^2",
+            ));
+        }
         Ok(GroundMotion {
             dt,
             accel,

@@ -167,3 +167,41 @@ fn missing_data_wraps_into_motion_error() {
     let e: MotionError = err.into();
     assert!(e.to_string().contains("NOPE.AT2"));
 }
+
+/// Found by the `motions_read` fuzz target: a size line claiming 10^14 points made the reader
+/// reserve 800 TB up front and abort; the reservation is now bounded by the file's size,
+/// and the mismatch is the usual typed error.
+#[test]
+fn a_huge_npts_is_a_count_mismatch_not_an_abort() {
+    let p = write(
+        "huge.AT2",
+        &format!("{HEADER}NPTS= 99999999999999, DT= .01 SEC\n .1 .2\n"),
+    );
+    match read_peer_at2(&p) {
+        Err(MotionError::CountMismatch { header, found, .. }) => {
+            assert_eq!((header, found), (99_999_999_999_999, 2));
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+/// Found by the `motions_read` fuzz target: `1e308` in g is finite but overflows to inf in
+/// m/s^2 (x 9.81); such a sample is refused with the file and line.
+#[test]
+fn a_sample_that_overflows_in_si_units_names_the_line() {
+    let p = write(
+        "overflow.AT2",
+        &format!("{HEADER}NPTS=  2, DT= .01 SEC\n 1e308 .2\n"),
+    );
+    match read_record(&p) {
+        Err(MotionError::Parse { path, line, .. }) => assert_eq!((path, line), (p.clone(), 5)),
+        other => panic!("{other:?}"),
+    }
+    let p = write("overflow.txt", "0.1\n1e308\n");
+    match read_columns(&p, 0.01, Units::G) {
+        Err(MotionError::Parse { line, .. }) => assert_eq!(line, 2),
+        other => panic!("{other:?}"),
+    }
+    assert!(read_columns(&p, 0.01, Units::MetersPerSecondSquared).is_ok());
+    assert!(seisfe_motions::GroundMotion::new(0.01, vec![1e308], Units::G).is_err());
+}

@@ -2,7 +2,8 @@
 # yielding RC fiber cantilever (Concrete02 core, Concrete01 cover, Steel02 bars, two
 # forceBeamColumn elements, P-Delta) pushed by displacement control with four recorders on.
 # After every EVERY cycles (default 10) the resident memory (VmRSS, kB) is appended to
-# rss.txt as "cycle kB". Run:  CYCLES=1000 seisfe run fiber_cycles.tcl --out DIR
+# RSS_FILE (default rss.txt beside the script) as "cycle kB".
+# Run:  CYCLES=1000 RSS_FILE=/tmp/rss.txt seisfe run fiber_cycles.tcl --out DIR
 proc env_or {name default} {
     if {[info exists ::env($name)]} { return $::env($name) }
     return $default
@@ -17,7 +18,7 @@ proc rss_kb {} {
 set cycles [env_or CYCLES 1000]
 set steps [env_or STEPS 200]
 set every [env_or EVERY 10]
-set log [open rss.txt w]
+set log [open [env_or RSS_FILE rss.txt] w]
 for {set c 1} {$c <= $cycles} {incr c} {
     wipe
     model basic -ndm 2 -ndf 3

@@ -1,6 +1,8 @@
 # Soak: the 8-story yielding shear building of examples/opensees/shear8.tcl (El Centro Array
 # #5, 7875 steps) under its record repeated REPEAT times (default 10: 78,750 steps), with its
-# three recorders on. Prints the resident memory (VmRSS, VmHWM, kB) after the analysis.
+# three recorders on, analysed in REPEAT calls of one record's length; prints the resident
+# memory (VmRSS, VmHWM, kB) after each, so that 1x and 10x the steps compare on the same
+# model and data.
 # Run:  REPEAT=10 seisfe run shear8_long.tcl --out DIR
 proc rss {field} {
     set f [open /proc/self/status r]
@@ -80,5 +82,8 @@ integrator Newmark 0.5 0.25
 analysis Transient
 
 
-if {[analyze $npts $dt] != 0} { error "analysis failed at t = [getTime]" }
-puts "steps $npts VmRSS [rss VmRSS] kB VmHWM [rss VmHWM] kB"
+set n1 [llength $one]
+for {set r 1} {$r <= $repeat} {incr r} {
+    if {[analyze $n1 $dt] != 0} { error "analysis failed at t = [getTime]" }
+    puts "steps [expr {$r * $n1}] VmRSS [rss VmRSS] kB VmHWM [rss VmHWM] kB"
+}

@@ -52,8 +52,32 @@ fn subdivisions(
             0.0,
             "number of subdivisions must be positive",
         ))
+    } else if n > MAX_FIBERS {
+        Err(invalid(
+            what,
+            parameter,
+            n as f64,
+            "more than 10^7 fibers in one patch or layer",
+        ))
     } else {
         Ok(n)
+    }
+}
+
+/// The most fibers one patch or layer may hold (10^7 fibers of a section already take
+/// gigabytes, with a material copy each): more is refused rather than exhausting memory.
+const MAX_FIBERS: usize = 10_000_000;
+
+/// Checks that `n1 x n2` cells stay within [`MAX_FIBERS`].
+fn cells(what: &'static str, n1: usize, n2: usize) -> Result<(), MaterialError> {
+    match n1.checked_mul(n2) {
+        Some(n) if n <= MAX_FIBERS => Ok(()),
+        _ => Err(invalid(
+            what,
+            "subdivisions",
+            n1 as f64 * n2 as f64,
+            "more than 10^7 fibers in one patch",
+        )),
     }
 }
 
@@ -96,6 +120,7 @@ impl Patch {
         const W: &str = "patch rect";
         subdivisions(W, "numSubdivY", ny)?;
         subdivisions(W, "numSubdivZ", nz)?;
+        cells(W, ny, nz)?;
         let (i, j) = (point(W, i)?, point(W, j)?);
         let area = (j.0 - i.0) * (j.1 - i.1);
         if area == 0.0 {
@@ -113,6 +138,7 @@ impl Patch {
         const W: &str = "patch quad";
         subdivisions(W, "nIJ", n_ij)?;
         subdivisions(W, "nJK", n_jk)?;
+        cells(W, n_ij, n_jk)?;
         for v in vertices {
             point(W, v)?;
         }
@@ -151,6 +177,7 @@ impl Patch {
         const W: &str = "patch circ";
         subdivisions(W, "numSubdivCirc", nc)?;
         subdivisions(W, "numSubdivRad", nr)?;
+        cells(W, nc, nr)?;
         point(W, center)?;
         non_negative(W, "intRad", int_rad)?;
         if finite(W, "extRad", ext_rad)? <= int_rad {

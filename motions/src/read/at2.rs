@@ -41,14 +41,20 @@ pub fn read_peer_at2(path: impl AsRef<Path>) -> Result<GroundMotion, MotionError
 
 /// Reads the data lines after the header.
 pub(crate) fn read_body(text: &Text, header: At2Header) -> Result<GroundMotion, MotionError> {
-    let mut values = Vec::with_capacity(header.npts);
+    // every value takes at least one character: the file bounds the count, whatever NPTS says
+    let body = &text.lines[(header.size_line + 1).min(text.lines.len())..];
+    let chars: usize = body.iter().map(String::len).sum();
+    let mut values = Vec::with_capacity(header.npts.min(chars));
+    let factor = header.units.to_si_factor();
     for index in header.size_line + 1..text.lines.len() {
+        let before = values.len();
         match header.format {
             RecordFormat::FixedWidthAt2 { width } => {
                 text.fixed_format(index, width, &mut values)?
             }
             _ => text.free_format(index, &mut values)?,
         }
+        text.finite_scaled(index, &values[before..], factor)?;
     }
     if values.len() != header.npts {
         return Err(MotionError::CountMismatch {

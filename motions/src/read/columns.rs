@@ -28,7 +28,9 @@ pub fn read_columns(
     let text = Text::load(path.as_ref())?;
     let mut values = Vec::new();
     for index in 0..text.lines.len() {
+        let before = values.len();
         text.free_format(index, &mut values)?;
+        text.finite_scaled(index, &values[before..], units.to_si_factor())?;
     }
     if values.is_empty() {
         return Err(text.error(0, "at least one number", ""));

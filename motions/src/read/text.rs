@@ -52,6 +52,19 @@ impl Text {
         }
     }
 
+    /// An error at line `index` when a value of `new` (just read from it) is not finite once
+    /// multiplied by `factor`, the conversion of the record's units to m/s² (`1e308` in g).
+    pub fn finite_scaled(&self, index: usize, new: &[f64], factor: f64) -> Result<(), MotionError> {
+        match new.iter().find(|v| !(*v * factor).is_finite()) {
+            Some(v) => Err(self.error(
+                index,
+                &format!("an acceleration finite in m/s^2 (|a| * {factor} <= 1.8e308)"),
+                &v.to_string(),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// Appends the whitespace- (or comma-) separated numbers of line `index` to `out`.
     pub fn free_format(&self, index: usize, out: &mut Vec<f64>) -> Result<(), MotionError> {
         for token in split_tokens(&self.lines[index]) {
