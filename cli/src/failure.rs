@@ -9,7 +9,7 @@ use seisfe::kernel::AnalysisError;
 use std::fmt;
 
 /// A step that failed, with every attempt at it.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FailureReport {
     /// The step (1-based count of committed steps of the whole run, plus one).
     pub step: usize,
