@@ -71,6 +71,9 @@ pub struct EvalContext {
     pub dynamic: bool,
 }
 
+/// A mode of the modal damping in equation space: `(2 zeta omega, project(M phi))`.
+type EquationMode = (f64, Vec<f64>);
+
 /// The analysis-side image of a domain: DOF map, sparsity pattern, scatter maps, buffers.
 #[derive(Clone, Debug)]
 pub struct Assembler {
@@ -86,6 +89,9 @@ pub struct Assembler {
     a: Vec<f64>,
     u_committed: Vec<f64>,
     node_force: Vec<f64>,
+    /// The modal damping's modes in equation space, with the domain's modal-damping
+    /// generation they were projected for (projected once, not at every assembly).
+    modal_modes: Option<(u64, Vec<EquationMode>)>,
     /// Node-DOF work vectors of [`Assembler::mass_product`].
     product_in: Vec<f64>,
     product_out: Vec<f64>,
@@ -203,6 +209,7 @@ impl Assembler {
             a: vec![0.0; ndofs],
             u_committed: domain.displacements().to_vec(),
             node_force: vec![0.0; ndofs],
+            modal_modes: None,
             product_in: vec![0.0; ndofs],
             product_out: vec![0.0; ndofs],
             prescribed: std::array::from_fn(|_| vec![0.0; domain.sps.len()]),
@@ -519,14 +526,27 @@ impl Assembler {
             }
         }
         if let (Some(md), true) = (&domain.modal_damping, cc != 0.0) {
-            self.add_modal_damping(md, cc, values);
+            self.add_modal_damping(md, domain.modal_generation, cc, values);
         }
     }
 
     /// `values += cc C` of the modal damping, at the stored entries only (as OpenSees: the
     /// full `C` is in the residual, see [`ModalDamping`]).
-    fn add_modal_damping(&self, md: &ModalDamping, cc: f64, values: &mut [f64]) {
-        let modes = md.equation_modes(self.dofs.neq, |x, out| self.dofs.project(x, out));
+    fn add_modal_damping(
+        &mut self,
+        md: &ModalDamping,
+        generation: u64,
+        cc: f64,
+        values: &mut [f64],
+    ) {
+        if self.modal_modes.as_ref().map(|(g, _)| *g) != Some(generation) {
+            let dofs = &self.dofs;
+            let modes = md.equation_modes(dofs.neq, |x, out| dofs.project(x, out));
+            self.modal_modes = Some((generation, modes));
+        }
+        let Some((_, modes)) = &self.modal_modes else {
+            return;
+        };
         let p = &self.pattern;
         for j in 0..p.n {
             let range = p.col_ptr[j]..p.col_ptr[j + 1];
@@ -538,33 +558,22 @@ impl Assembler {
 
     /// `out = M x` in node-DOF space (nodal and element masses; `out` overwritten).
     pub fn mass_product_dofs(&self, x: &[f64], out: &mut [f64]) {
-        for ((o, &m), &xi) in out.iter_mut().zip(&self.nodal_mass).zip(x) {
-            *o = m * xi;
-        }
-        for w in &self.work {
-            if let Some(m) = &w.mass {
-                for (k, &dk) in w.dofs.iter().enumerate() {
-                    for (j, &dj) in w.dofs.iter().enumerate() {
-                        out[dk] += m[(k, j)] * x[dj];
-                    }
-                }
-            }
-        }
+        mass_product_dofs(&self.nodal_mass, &self.work, x, out);
     }
 
     /// `out = M x` in equation space (nodal and element masses).
     pub fn mass_product(&mut self, x: &[f64], out: &mut [f64]) {
         // prescribed DOFs do not move in the product: their terms are zero
-        let zeros = &mut self.product_out;
-        zeros.iter_mut().for_each(|v| *v = 0.0);
-        let mut xn = std::mem::take(&mut self.product_in);
-        self.dofs.expand(x, zeros, &mut xn);
-        let mut fn_ = std::mem::take(&mut self.product_out);
-        self.mass_product_dofs(&xn, &mut fn_);
-        out.iter_mut().for_each(|v| *v = 0.0);
-        self.dofs.project(&fn_, out);
-        self.product_in = xn;
-        self.product_out = fn_;
+        self.product_out.fill(0.0);
+        self.dofs.expand(x, &self.product_out, &mut self.product_in);
+        mass_product_dofs(
+            &self.nodal_mass,
+            &self.work,
+            &self.product_in,
+            &mut self.product_out,
+        );
+        out.fill(0.0);
+        self.dofs.project(&self.product_out, out);
     }
 
     /// Reference load `sum dlambda/dt * P` of the plain patterns that are not constant, in
@@ -700,6 +709,22 @@ fn add_scaled(dst: &mut Mat<f64>, src: &Mat<f64>, s: f64) {
     for j in 0..dst.ncols() {
         for i in 0..dst.nrows() {
             dst[(i, j)] += s * src[(i, j)];
+        }
+    }
+}
+
+/// `out = M x` in node-DOF space from the nodal masses and the elements' mass matrices.
+fn mass_product_dofs(nodal_mass: &[f64], work: &[ElementWork], x: &[f64], out: &mut [f64]) {
+    for ((o, &m), &xi) in out.iter_mut().zip(nodal_mass).zip(x) {
+        *o = m * xi;
+    }
+    for w in work {
+        if let Some(m) = &w.mass {
+            for (k, &dk) in w.dofs.iter().enumerate() {
+                for (j, &dj) in w.dofs.iter().enumerate() {
+                    out[dk] += m[(k, j)] * x[dj];
+                }
+            }
         }
     }
 }

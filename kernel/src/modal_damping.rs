@@ -76,19 +76,7 @@ impl ModalDamping {
     /// unit-largest-component shapes of `eigen -fullGenLapack`, and so does the
     /// `modalDamping` command, to give its numbers).
     pub fn from_modes(domain: &Domain, modes: &Modes, zetas: &[f64]) -> Result<Self, ModelError> {
-        let asm = Assembler::new(domain, Numberer::Plain)?;
         let n = domain.total_dofs();
-        let mass_shapes = modes
-            .shapes
-            .iter()
-            .map(|phi| {
-                let mut out = vec![0.0; n];
-                if phi.len() == n {
-                    asm.mass_product_dofs(phi, &mut out);
-                }
-                out
-            })
-            .collect();
         if let Some(phi) = modes.shapes.iter().find(|phi| phi.len() != n) {
             return Err(ModelError::Invalid {
                 object: "modalDamping".into(),
@@ -98,6 +86,16 @@ impl ModalDamping {
                 ),
             });
         }
+        let asm = Assembler::new(domain, Numberer::Plain)?;
+        let mass_shapes = modes
+            .shapes
+            .iter()
+            .map(|phi| {
+                let mut out = vec![0.0; n];
+                asm.mass_product_dofs(phi, &mut out);
+                out
+            })
+            .collect();
         Self::new(&modes.omegas(), zetas, mass_shapes)
     }
 

@@ -303,6 +303,11 @@ pub(super) fn fe_line(plot: Plot, label: &str, h: &FeHistory, alpha: f64) -> Plo
 }
 
 /// An entry's run function.
+/// The largest `|x|` of `values` (0 for none).
+pub(super) fn abs_max(values: impl IntoIterator<Item = f64>) -> f64 {
+    values.into_iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
 pub(super) type RunFn = fn(&RunOptions) -> Result<Outcome, ValidationError>;
 
 /// The entry `id` of a rigid / flexible pair of wall figures: `rigid` (its id, title and

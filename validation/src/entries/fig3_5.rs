@@ -18,6 +18,7 @@
 //! the complete model's history), and the peak forces and deformations of the bearing and
 //! dampers of (c) and (d) within 10 %.
 
+use super::common::abs_max;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::models::bridge2::{
@@ -63,10 +64,6 @@ fn relative_rms(a: &[f64], b: &[f64]) -> f64 {
     let diff: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum();
     let norm: f64 = b.iter().map(|y| y * y).sum();
     (diff / norm).sqrt()
-}
-
-fn peak(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
 }
 
 /// Every `every`-th `(t, value)` pair.
@@ -131,8 +128,8 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
     ] {
         checks.push(Check::rel(
             format!("{name}: hybrid peak within 10 % of the complete model's"),
-            peak(hv),
-            peak(cv),
+            abs_max(hv.iter().copied()),
+            abs_max(cv.iter().copied()),
             PEAK_TOL,
             unit,
         ));
@@ -143,37 +140,34 @@ fn run(opts: &RunOptions) -> Result<Outcome, ValidationError> {
             HISTORY_TOL,
             "",
         ));
-        values.push(json!({"panel": name, "peak_hybrid": peak(hv), "peak_complete": peak(cv), "relative_rms": e}));
+        values.push(json!({"panel": name, "peak_hybrid": abs_max(hv.iter().copied()), "peak_complete": abs_max(cv.iter().copied()), "relative_rms": e}));
     }
-    let mut loops = vec![("(c) bearing No. 1, transverse", &h.bearing, &c.bearing)];
-    for (k, dir) in [(0, 0), (1, 1)] {
-        loops.push((
-            if k == 0 {
-                "(d) damper No. 3, longitudinal"
-            } else {
-                "(d) damper No. 4, transverse"
-            },
-            &h.dampers[dir],
-            &c.dampers[dir],
-        ));
-    }
+    let loops = [
+        ("(c) bearing No. 1, transverse", &h.bearing, &c.bearing),
+        (
+            "(d) damper No. 3, longitudinal",
+            &h.dampers[0],
+            &c.dampers[0],
+        ),
+        ("(d) damper No. 4, transverse", &h.dampers[1], &c.dampers[1]),
+    ];
     for (name, hl, cl) in &loops {
         checks.push(Check::rel(
             format!("{name}: hybrid peak force within 10 % of the complete model's"),
-            peak(&hl.1),
-            peak(&cl.1),
+            abs_max(hl.1.iter().copied()),
+            abs_max(cl.1.iter().copied()),
             PEAK_TOL,
             "kN",
         ));
         checks.push(Check::rel(
             format!("{name}: hybrid peak deformation within 10 % of the complete model's"),
-            peak(&hl.0),
-            peak(&cl.0),
+            abs_max(hl.0.iter().copied()),
+            abs_max(cl.0.iter().copied()),
             PEAK_TOL,
             "m",
         ));
-        values.push(json!({"panel": name, "peak_force_hybrid_kN": peak(&hl.1), "peak_force_complete_kN": peak(&cl.1),
-            "peak_displacement_hybrid_m": peak(&hl.0), "peak_displacement_complete_m": peak(&cl.0)}));
+        values.push(json!({"panel": name, "peak_force_hybrid_kN": abs_max(hl.1.iter().copied()), "peak_force_complete_kN": abs_max(cl.1.iter().copied()),
+            "peak_displacement_hybrid_m": abs_max(hl.0.iter().copied()), "peak_displacement_complete_m": abs_max(cl.0.iter().copied())}));
     }
 
     let mut fig = Plot::figure(

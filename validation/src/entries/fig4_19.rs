@@ -14,6 +14,7 @@
 //! the one claim checked there is OpenSees's own finding that the dissipative HHT brings
 //! the peak closer to the analytical block than Newmark does.
 
+use super::common::abs_max;
 use super::fig4_19_runs::{block, opensees, Input, Variant};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
@@ -164,10 +165,6 @@ fn run25(o: &RunOptions) -> Result<Outcome, ValidationError> {
     run_study(&study("fig4.25"), o)
 }
 
-fn peak(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
-}
-
 /// Comparison of one DRB run with OpenSees at the same settings: `(max |Δθ| up to t1 /
 /// OpenSees peak, first time |Δθ| exceeds 1 % of the OpenSees peak, OpenSees peak)`.
 fn against_opensees(
@@ -181,7 +178,7 @@ fn against_opensees(
     // fine-dt references are stored every 10th step
     let stride = if v.dt < 1e-3 { 10 } else { 1 };
     let n = os_t.len().min(theta.len().div_ceil(stride));
-    let os_peak = peak(&os_theta[..n]);
+    let os_peak = abs_max(os_theta[..n].iter().copied());
     let mut before = 0.0f64;
     let mut until = t[(n - 1) * stride];
     for k in 0..n {
@@ -410,13 +407,7 @@ fn pulse_checks(
         ]);
     }
     let first_peak = |t: &[f64], th: &[f64]| {
-        peak(
-            &th.iter()
-                .zip(t)
-                .filter(|(_, &t)| t <= t1)
-                .map(|(x, _)| *x)
-                .collect::<Vec<_>>(),
-        )
+        abs_max(th.iter().zip(t).filter(|(_, &t)| t <= t1).map(|(x, _)| *x))
     };
     let h_first = first_peak(&housner.t, &housner.theta);
     for v in &vs {

@@ -32,6 +32,7 @@
 //! ratios per impact 0.936 and 0.811, Housner's for these point masses 0.759), the DRB's
 //! known want of impact dissipation under Newmark average acceleration.
 
+use super::common::abs_max;
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::kernel::PathSeries;
@@ -79,17 +80,13 @@ fn run_drift(o: &RunOptions) -> Result<Outcome, ValidationError> {
     run(o, true)
 }
 
-fn peak(v: impl Iterator<Item = f64>) -> f64 {
-    v.fold(0.0f64, |m, x| m.max(x.abs()))
-}
-
 /// First uplift (first `|θ| > eps`), the peak of that first excursion and the time it
 /// returns through θ = 0 (the first impact).
 fn first_excursion(t: &[f64], theta: &[f64], eps: f64) -> Option<(f64, f64, f64)> {
     let i0 = theta.iter().position(|x| x.abs() > eps)?;
     let s = theta[i0].signum();
     let n = theta[i0..].iter().take_while(|&&x| x * s > 0.0).count();
-    let pk = peak(theta[i0..i0 + n].iter().copied());
+    let pk = abs_max(theta[i0..i0 + n].iter().copied());
     Some((t[i0], pk, t[(i0 + n).min(t.len() - 1)]))
 }
 
@@ -106,7 +103,7 @@ fn run_fe(
         Box::new(PathSeries::new(gm.dt(), gm.accelerations().to_vec(), 1.0)?),
         &TransientOptions::new(dt, t_end),
     )?;
-    let u = peak(
+    let u = abs_max(
         h.u_top
             .iter()
             .zip(&h.theta)
@@ -140,8 +137,8 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
     ro.output_dt = 1e-3;
     let an = rock_flexible(&col, ImpactMechanism::FullContact, &gm, &ro)?;
     let vel = rock_flexible_by(&col, ImpactLaw::VerticalEnergyLost, &gm, &ro)?;
-    let an_theta = peak(an.y.iter().map(|y| y[0]));
-    let an_u = peak(an.y.iter().map(|y| y[2]));
+    let an_theta = abs_max(an.y.iter().map(|y| y[0]));
+    let an_u = abs_max(an.y.iter().map(|y| y[2]));
     let an_theta_of: Vec<f64> = an.y.iter().map(|y| y[0]).collect();
     let an_first = first_excursion(&an.t, &an_theta_of, 1e-4 * alpha)
         .ok_or_else(|| ValidationError::Other("the analytical pier never uplifts".into()))?;
@@ -256,7 +253,7 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
             .collect();
         rows.push(
             json!({"model": name, "peak_theta_over_alpha": r.peak_over_alpha(),
-            "peak_drift_mm": 1e3 * peak(r.y.iter().map(|y| y[2])), "impacts": r.impacts.len(),
+            "peak_drift_mm": 1e3 * abs_max(r.y.iter().map(|y| y[2])), "impacts": r.impacts.len(),
             "energy_ratio_first_impacts": ratios, "overturned": r.overturned}),
         );
     }
@@ -277,7 +274,7 @@ fn run(opts: &RunOptions, drift: bool) -> Result<Outcome, ValidationError> {
                 let r = rock_flexible_by(&col, law, &gm_s, &ro)?;
                 sensitivity.push(json!({"record_scale": record_scale, "impact_law": law_name,
                     "peak_theta_over_alpha": r.peak_over_alpha(),
-                    "peak_drift_mm": 1e3 * peak(r.y.iter().map(|y| y[2]))}));
+                    "peak_drift_mm": 1e3 * abs_max(r.y.iter().map(|y| y[2]))}));
             }
         }
         tables["analytical_record_scale_sensitivity"] = json!(sensitivity);

@@ -12,7 +12,7 @@
 //! layout and loads that the text does not give are ours (the entries' inputs): status
 //! `substitute`.
 
-use super::common::{wall_frame_inputs, wall_frame_pair, WallFramePair};
+use super::common::{abs_max, wall_frame_inputs, wall_frame_pair, WallFramePair};
 use crate::registry::{Entry, RunOptions, ValidationError};
 use crate::report::{Check, Outcome, Plot, Status};
 use seisfe::models::rocking_wall::{self, Model, Run, Wall};
@@ -346,10 +346,6 @@ fn loop_points(rows: &[(f64, f64)]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn peak_abs(rows: impl Iterator<Item = f64>) -> f64 {
-    rows.fold(0.0, |m, x| m.max(x.abs()))
-}
-
 fn run28(o: &RunOptions) -> Result<Outcome, ValidationError> {
     let pair = newhall(o.quick)?;
     let names = ["exterior column", "interior column"];
@@ -367,13 +363,13 @@ fn run28(o: &RunOptions) -> Result<Outcome, ValidationError> {
             .line(&format!("{name}, fixed base"), loop_points(&f))
             .line(&format!("{name}, rocking"), loop_points(&r));
         let (kf, kr) = (
-            peak_abs(f.iter().map(|p| p.0)),
-            peak_abs(r.iter().map(|p| p.0)),
+            abs_max(f.iter().map(|p| p.0)),
+            abs_max(r.iter().map(|p| p.0)),
         );
         table.push(
             json!({"member": name, "peak_curvature_fixed": kf, "peak_curvature_rocking": kr,
-            "peak_moment_kipft_fixed": peak_abs(f.iter().map(|p| p.1)) / 12.0,
-            "peak_moment_kipft_rocking": peak_abs(r.iter().map(|p| p.1)) / 12.0}),
+            "peak_moment_kipft_fixed": abs_max(f.iter().map(|p| p.1)) / 12.0,
+            "peak_moment_kipft_rocking": abs_max(r.iter().map(|p| p.1)) / 12.0}),
         );
         checks.push(Check::at_most(
             format!("{name} base: peak curvature rocking / fixed base (demand reduced)"),
