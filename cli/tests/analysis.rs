@@ -342,3 +342,36 @@ fn multiple_support_errors() {
         assert!(errors[0].contains("groundMotion") || errors[0].contains("imposedMotion"));
     }
 }
+
+/// A 3D frame of fiber forceBeamColumn elements whose top beams carry almost nothing: their
+/// element iteration must converge (it stopped at the first step with a purely relative
+/// test, the energy scale being at round-off). Reference: OpenSeesRT 3.7 on the same script
+/// and variables (`benches/opensees/frame3d.tcl`, KIND=fiber NX=2 NY=0 NZ=11 STEPS=2 GRAV=1),
+/// roof node (ux, uz) after gravity and after two Newmark steps.
+#[test]
+fn nearly_unloaded_force_based_elements_converge_as_in_opensees() {
+    let dir = common::scratch("fiber-frame3d");
+    let script = std::fs::canonicalize("../benches/opensees/frame3d.tcl").expect("frame3d.tcl");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_seisfe"))
+        .args(["run", "--quiet"])
+        .arg(&script)
+        .arg("--out")
+        .arg(&dir)
+        .envs([("KIND", "fiber"), ("NX", "2"), ("NY", "0"), ("NZ", "11")])
+        .envs([("STEPS", "2"), ("GRAV", "1")])
+        .output()
+        .expect("run seisfe");
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let rows = common::rows(&dir.join("roof.out"));
+    let opensees = [
+        (1.0, -1.758682078516717e-18, -0.004487346534428932),
+        (0.02, -5.505321948650107e-05, -0.004487346182641691),
+    ];
+    let peak = 0.004487346534428932;
+    for (row, (t, ux, uz)) in [&rows[0], &rows[rows.len() - 1]].into_iter().zip(opensees) {
+        assert!((row[0] - t).abs() < 1e-12, "time {}", row[0]);
+        assert!((row[1] - ux).abs() < 1e-9 * peak, "ux {} vs {ux}", row[1]);
+        assert!((row[3] - uz).abs() < 1e-9 * peak, "uz {} vs {uz}", row[3]);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

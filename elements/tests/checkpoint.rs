@@ -54,6 +54,23 @@ fn element(kind: usize) -> (Box<dyn Element>, f64) {
             );
             (Box::new(e), 0.2)
         }
+        3 => {
+            // forceBeamColumnCBDI (its `fresh` flag travels with the state).
+            let sec = seisfe_materials::ElasticSection2d::new(2.0e7, 0.1, 1.0e-3).unwrap();
+            let integ = seisfe_elements::BeamIntegration::lobatto(5).unwrap();
+            let c: [&[f64]; 2] = [&[0.0, 0.0], &[0.6, 2.8]];
+            let e = seisfe_elements::ForceBeamColumn::new_2d(
+                &N2,
+                &c,
+                2,
+                vec![Box::new(sec)],
+                &integ,
+                GeomTransf::PDelta,
+            )
+            .and_then(|e| e.with_cbdi(&integ))
+            .unwrap();
+            (Box::new(e), 1e-3)
+        }
         _ => {
             let steel = seisfe_materials::Steel02::new(0.3, 200.0, 0.02).unwrap();
             let c: [&[f64]; 2] = [&[0.0, 0.0, 0.0], &[0.6, 0.0, 0.8]];
@@ -88,7 +105,7 @@ proptest! {
 
     #[test]
     fn restored_element_continues_bit_for_bit(
-        kind in 0..3usize,
+        kind in 0..4usize,
         before in prop::collection::vec(prop::collection::vec(-1.0..1.0_f64, 12), 1..6),
         after in prop::collection::vec(prop::collection::vec(-1.0..1.0_f64, 12), 1..6),
     ) {

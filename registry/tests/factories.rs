@@ -48,7 +48,7 @@ impl BuildContext for Mock {
 
 fn args(command: &str, words: &str) -> Args {
     Args::new(
-        command,
+        command.to_owned(),
         words.split_whitespace().map(String::from).collect(),
     )
 }

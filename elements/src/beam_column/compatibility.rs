@@ -15,10 +15,12 @@
 //!
 //! It stops when the energy of the correction `|(v - v_r) . dq|` and the energy of the
 //! sections' remaining unbalance `sum_i w_i L |r_i . f_i r_i|` (`r_i = b_i q - s_i`) both fall
-//! below `tol` times the energy scale `sum |v_k q_k| + sum |dv_k (K dv)_k|`. OpenSees tests
-//! only the first, absolutely; with piecewise-linear fibers the linearized compatibility can
-//! be met while a section still sits on the wrong branch, so seisfe also requires section
-//! equilibrium. As OpenSees, each call starts from the last trial state (the previous
+//! below `tol` times the energy scale `sum |v_k q_k| + sum |dv_k (K dv)_k|`, the scale taken
+//! as at least [`MIN_ENERGY_SCALE`] (an element that carries almost nothing, whose scale is
+//! at round-off, converges where a purely relative test never would). OpenSees tests only
+//! the first, absolutely (`|dW| < tol`); with piecewise-linear fibers the linearized
+//! compatibility can be met while a section still sits on the wrong branch, so seisfe also
+//! requires section equilibrium. As OpenSees, each call starts from the last trial state (the previous
 //! call's converged `q`, `e_i`, `f_i`) and solves for the increment `dv` since then, trying
 //! in turn (i) tangent flexibilities, (ii) the sections' initial flexibilities in every
 //! iteration (10 x the iterations), (iii) initial flexibilities in the first iteration only;
@@ -32,6 +34,10 @@ use super::dense::{add_congruent, dot, invert, mul_transpose_vec, mul_vec, Mat6}
 use super::stations::Stations;
 use crate::validate::invalid;
 use seisfe_kernel::ElementError;
+
+/// The least energy scale of the element's convergence test (in the model's units of work):
+/// far below any loaded element's `|v . q|`, far above the round-off of an unloaded one.
+pub const MIN_ENERGY_SCALE: f64 = 1e-6;
 
 /// Controls of the element-level iteration (OpenSees `forceBeamColumn ... -iter maxIter tol`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -295,8 +301,10 @@ impl Compatibility<'_> {
             }
             let scale =
                 increment_energy + (0..nb).map(|c| (target[c] * work.q[c]).abs()).sum::<f64>();
-            let tol = self.opts.tol * scale;
-            if (dw.abs() <= tol || dw == 0.0) && unbalance <= tol {
+            // relative to the element's energy, with a floor: an element that carries
+            // almost nothing (its scale at round-off) must still converge
+            let tol = self.opts.tol * scale.max(MIN_ENERGY_SCALE);
+            if dw.abs() <= tol && unbalance <= tol {
                 return Ok(it + 1);
             }
             if it + 1 == max_iters {

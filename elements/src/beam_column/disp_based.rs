@@ -170,6 +170,9 @@ impl DispBeamColumn {
 }
 
 impl Element for DispBeamColumn {
+    fn state_cost(&self) -> usize {
+        self.stations.state_cost()
+    }
     fn save_state(
         &self,
         w: &mut seisfe_kernel::snapshot::StateWriter,

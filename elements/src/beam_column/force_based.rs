@@ -10,12 +10,18 @@
 //! subdivision safeguards). The transformation maps the basic forces and the basic tangent
 //! to global forces and the global tangent (including its geometric stiffness).
 //!
+//! With [`ForceBeamColumn::with_cbdi`] the element is OpenSees's `forceBeamColumnCBDI`: the
+//! section forces include the axial force times the transverse displacements interpolated
+//! from the curvatures, and the state determination is OpenSees's (the `cbdi` module); the
+//! sections, stations, transformation, mass and recorder queries are the same.
+//!
 //! Trial / commit protocol: as OpenSees, each `update` starts from the last *trial* state
 //! (the previous call's converged forces and section deformations) and solves for the
 //! increment since; because every section sets its trial state from its committed state,
 //! the converged state depends only on the committed state and the trial displacement.
 //! `revert` returns to the committed state, `commit` accepts the trial state.
 
+use super::cbdi::{self, Cbdi};
 use super::compatibility::{Compatibility, ForceIteration, ForceState, PointState};
 use super::dense::{invert, Mat6};
 use super::integration::BeamIntegration;
@@ -38,6 +44,8 @@ pub struct ForceBeamColumn {
     /// Initial basic stiffness `F0^-1`.
     kv0: Mat6,
     opts: ForceIteration,
+    /// Curvature-based displacement interpolation (`forceBeamColumnCBDI`), if chosen.
+    cbdi: Option<Box<Cbdi>>,
     trial: ForceState,
     work: ForceState,
     committed: ForceState,
@@ -99,6 +107,7 @@ impl ForceBeamColumn {
             fs0,
             kv0,
             opts: ForceIteration::default(),
+            cbdi: None,
             trial: virgin.clone(),
             work: virgin.clone(),
             committed: virgin.clone(),
@@ -136,9 +145,20 @@ impl ForceBeamColumn {
         Self::new(nodes, t, sections, integration)
     }
 
-    /// Sets the element-level iteration controls (OpenSees `-iter maxIter tol`).
+    /// Sets the element-level iteration controls (OpenSees `-iter maxIter tol`). With
+    /// [`ForceBeamColumn::with_cbdi`], `tol` is OpenSees's absolute energy tolerance and
+    /// `max_subdivisions` is not used.
     pub fn with_iteration(mut self, opts: ForceIteration) -> Result<Self, ElementError> {
-        self.opts = opts.checked(NAME)?;
+        self.opts = opts.checked(self.type_name())?;
+        Ok(self)
+    }
+
+    /// Switches to the curvature-based displacement interpolation of OpenSees
+    /// `forceBeamColumnCBDI` (element-level P-small-delta; see the `cbdi` module): 2D only,
+    /// sections with P and Mz, no plastic-hinge integration. Call on a virgin element.
+    pub fn with_cbdi(mut self, integration: &BeamIntegration) -> Result<Self, ElementError> {
+        let c = Cbdi::new(&self.stations, integration, self.frame.nb)?;
+        self.cbdi = Some(Box::new(c));
         Ok(self)
     }
 
@@ -172,6 +192,9 @@ impl ForceBeamColumn {
 }
 
 impl Element for ForceBeamColumn {
+    fn state_cost(&self) -> usize {
+        self.stations.state_cost()
+    }
     fn save_state(
         &self,
         w: &mut seisfe_kernel::snapshot::StateWriter,
@@ -181,6 +204,9 @@ impl Element for ForceBeamColumn {
         self.trial.save_state(w)?;
         self.work.save_state(w)?;
         self.committed.save_state(w)?;
+        if let Some(c) = &self.cbdi {
+            w.put(&c.fresh)?;
+        }
         Ok(())
     }
     fn restore_state(
@@ -192,10 +218,17 @@ impl Element for ForceBeamColumn {
         self.trial.restore_state(r)?;
         self.work.restore_state(r)?;
         self.committed.restore_state(r)?;
+        if let Some(c) = &mut self.cbdi {
+            c.fresh = r.get()?;
+        }
         Ok(())
     }
     fn type_name(&self) -> &'static str {
-        NAME
+        if self.cbdi.is_some() {
+            cbdi::NAME
+        } else {
+            NAME
+        }
     }
 
     /// Symmetric when the transformation's is: every built-in section has a symmetric
@@ -218,7 +251,12 @@ impl Element for ForceBeamColumn {
         let nb = self.frame.nb;
         let mut v = [0.0; 6];
         v[..nb].copy_from_slice(&self.frame.transf.basic_deformation()[..nb]);
-        if v[..nb] != self.trial.v[..nb] {
+        if let Some(c) = &mut self.cbdi {
+            if c.fresh || v[..nb] != self.trial.v[..nb] {
+                let l = self.frame.transf.initial_length();
+                c.solve(&mut self.stations, self.opts, &mut self.trial, &v, l)?;
+            }
+        } else if v[..nb] != self.trial.v[..nb] {
             let mut solver = Compatibility {
                 nb,
                 stations: &mut self.stations,
@@ -269,6 +307,21 @@ impl Element for ForceBeamColumn {
         self.stations.sections.iter_mut().for_each(|s| s.revert());
         self.frame.transf.revert();
         self.trial.assign(&self.committed);
+        if let Some(c) = &mut self.cbdi {
+            // As OpenSees's revertToLastCommit: the sections take the element's committed
+            // deformations, and the next update iterates.
+            for (s, p) in self
+                .stations
+                .sections
+                .iter_mut()
+                .zip(&self.committed.points)
+            {
+                let n = s.order();
+                // The committed deformations were accepted by the section before.
+                let _ = s.set_trial(&p.vs[..n]);
+            }
+            c.fresh = true;
+        }
         self.frame.set_force(&self.trial.q);
     }
 
@@ -280,6 +333,9 @@ impl Element for ForceBeamColumn {
         self.frame.transf.revert_to_start();
         self.trial.assign(&self.virgin);
         self.committed.assign(&self.virgin);
+        if let Some(c) = &mut self.cbdi {
+            c.fresh = true;
+        }
         self.frame.set_force(&self.trial.q);
     }
 

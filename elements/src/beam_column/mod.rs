@@ -1,5 +1,6 @@
 //! Nonlinear beam-columns with sections at integration points: the force-based
-//! ([`ForceBeamColumn`], OpenSees `forceBeamColumn`) and the displacement-based
+//! ([`ForceBeamColumn`], OpenSees `forceBeamColumn`, and with
+//! [`ForceBeamColumn::with_cbdi`] OpenSees `forceBeamColumnCBDI`) and the displacement-based
 //! ([`DispBeamColumn`], OpenSees `dispBeamColumn`) elements, 2D and 3D, with any
 //! [`CoordTransform`](crate::CoordTransform) and any [`Section`](seisfe_kernel::Section), and
 //! the integration rules along the element ([`BeamIntegration`]: Lobatto, Legendre,
@@ -12,6 +13,7 @@
 // Index loops over several small arrays at once read like the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
+mod cbdi;
 mod compatibility;
 mod dense;
 mod disp_based;

@@ -163,6 +163,12 @@ pub(crate) struct Stations {
 }
 
 impl Stations {
+    /// The sections' [`Section::state_cost`], added up: the element's
+    /// [`seisfe_kernel::Element::state_cost`].
+    pub(crate) fn state_cost(&self) -> usize {
+        self.sections.iter().map(|s| s.state_cost()).sum()
+    }
+
     /// Writes every section's state (checkpoints).
     pub(crate) fn save_state(
         &self,

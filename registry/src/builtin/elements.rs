@@ -1,5 +1,6 @@
 //! The built-in elements under their OpenSees names and argument orders: truss,
-//! corotTruss, elasticBeamColumn, forceBeamColumn / nonlinearBeamColumn, dispBeamColumn,
+//! corotTruss, elasticBeamColumn, forceBeamColumn / nonlinearBeamColumn,
+//! forceBeamColumnCBDI, dispBeamColumn,
 //! zeroLength, zeroLengthSection, twoNodeLink.
 
 use crate::args::Args;
@@ -8,8 +9,8 @@ use crate::error::Error;
 use crate::table::{ElementFactory, Entry};
 use seisfe_elements::{
     BeamIntegration, DispBeamColumn, ElasticBeamColumn, ElasticSection2d, ElasticSection3d,
-    ForceBeamColumn, LineMass, LinkOptions, MomentRelease, Orientation, Truss, TrussGeometry,
-    TwoNodeLink, ZeroLength, ZeroLengthSection,
+    ForceBeamColumn, ForceIteration, LineMass, LinkOptions, MomentRelease, Orientation, Truss,
+    TrussGeometry, TwoNodeLink, ZeroLength, ZeroLengthSection,
 };
 use seisfe_kernel::{Element, ElementError, UniaxialMaterial};
 
@@ -42,9 +43,15 @@ pub fn entries() -> Vec<Entry<ElementFactory>> {
         },
         Entry {
             name: "forceBeamColumn",
-            usage: "`iNode jNode transfTag integrationTag` or the old `iNode jNode nIP secTag transfTag <-integration Lobatto/Legendre>`",
-            not_yet: "`-iter` is read but the element's own iteration settings are used",
+            usage: "`iNode jNode transfTag integrationTag` or the old `iNode jNode nIP secTag transfTag <-integration Lobatto/Legendre>`, `<-iter maxIter tol>` (maxIter as OpenSees; `tol` relative to the element's energy, with section equilibrium required as well: see `ForceIteration`)",
+            not_yet: "",
             build: |cx, a, tag| beam_column(cx, a, tag, Beam::Force),
+        },
+        Entry {
+            name: "forceBeamColumnCBDI",
+            usage: "2D, as `forceBeamColumn` (both forms) `<-mass rho> <-iter maxIter tol>`: curvature-based displacement interpolation (element-level P-small-delta, OpenSees `ForceBeamColumnCBDI2d`; `-iter` as its C++ parser, `tol` an absolute energy; OpenSeesRT's Tcl builder ignores `-iter`)",
+            not_yet: "3D (`ForceBeamColumnCBDI3d`), `-shear` (CSBDI), plastic-hinge integrations",
+            build: |cx, a, tag| beam_column(cx, a, tag, Beam::ForceCbdi),
         },
         Entry {
             name: "nonlinearBeamColumn",
@@ -54,8 +61,8 @@ pub fn entries() -> Vec<Entry<ElementFactory>> {
         },
         Entry {
             name: "dispBeamColumn",
-            usage: "as `forceBeamColumn` (old syntax default: Legendre)",
-            not_yet: "as `forceBeamColumn`",
+            usage: "as `forceBeamColumn` (old syntax default: Legendre); `-iter` is read and has nothing to act on (the element does not iterate, as in OpenSees)",
+            not_yet: "",
             build: |cx, a, tag| beam_column(cx, a, tag, Beam::Disp),
         },
         Entry {
@@ -259,7 +266,46 @@ fn elastic_beam(
 #[derive(Clone, Copy, PartialEq)]
 enum Beam {
     Force,
+    /// `forceBeamColumnCBDI`.
+    ForceCbdi,
     Disp,
+}
+
+/// Options after the element's arguments: `-integration` (old form only), `-iter`, and for
+/// `forceBeamColumnCBDI` also `-mass`.
+struct BeamOptions {
+    integration: Option<String>,
+    mass: f64,
+    iter: Option<ForceIteration>,
+}
+
+fn beam_options(a: &mut Args, kind: Beam, old: bool) -> Result<BeamOptions, Error> {
+    let mut o = BeamOptions {
+        integration: None,
+        mass: 0.0,
+        iter: None,
+    };
+    while let Some(opt) = a.opt_word() {
+        match opt.as_str() {
+            "-integration" if old => o.integration = Some(a.word("integration")?),
+            "-iter" => {
+                let v = a.f64s("maxIters tol", 2)?;
+                if v[0] < 1.0 || v[0].fract() != 0.0 {
+                    return Err(
+                        a.error(format!("-iter: maxIters {} must be an integer >= 1", v[0]))
+                    );
+                }
+                o.iter = Some(ForceIteration {
+                    max_iters: v[0] as usize,
+                    tol: v[1],
+                    ..ForceIteration::default()
+                });
+            }
+            "-mass" if matches!(kind, Beam::ForceCbdi) => o.mass = a.f64("mass")?,
+            other => return Err(a.unknown_option(other)),
+        }
+    }
+    Ok(o)
 }
 
 fn beam_column(
@@ -272,21 +318,13 @@ fn beam_column(
     // new syntax: transfTag integrationTag; old: numIntgrPts secTag transfTag <-integration>
     let first = a.tag("transfTag or numIntgrPts")?;
     let second = a.tag("integrationTag or secTag")?;
-    let (t, integration) = if a.next_is_number() {
+    let (t, integration, opts) = if a.next_is_number() {
         let t = transf(cx, a.tag("transfTag")?, a)?;
-        let mut name = match kind {
+        let opts = beam_options(a, kind, true)?;
+        let name = opts.integration.clone().unwrap_or_else(|| match kind {
             Beam::Disp => "Legendre".to_string(),
-            Beam::Force => "Lobatto".to_string(),
-        };
-        while let Some(opt) = a.opt_word() {
-            match opt.as_str() {
-                "-integration" => name = a.word("integration")?,
-                "-iter" => {
-                    a.f64s("maxIters tol", 2)?;
-                }
-                other => return Err(a.unknown_option(other)),
-            }
-        }
+            Beam::Force | Beam::ForceCbdi => "Lobatto".to_string(),
+        });
         let rule = integration_rule(&name, first as usize, a)?;
         (
             t,
@@ -294,21 +332,15 @@ fn beam_column(
                 sections: vec![second; rule.len()],
                 rule,
             },
+            opts,
         )
     } else {
         let t = transf(cx, first, a)?;
         let integration = cx
             .integration(second)
             .ok_or_else(|| a.error(format!("beamIntegration {second} is not defined")))?;
-        while let Some(opt) = a.opt_word() {
-            match opt.as_str() {
-                "-iter" => {
-                    a.f64s("maxIters tol", 2)?;
-                }
-                other => return Err(a.unknown_option(other)),
-            }
-        }
-        (t, integration)
+        let opts = beam_options(a, kind, false)?;
+        (t, integration, opts)
     };
     let n = nodes(cx, tag, &[i, j], a)?;
     let sections = integration
@@ -328,16 +360,24 @@ fn beam_column(
             tag,
             a,
         ),
-        (Beam::Force, 3) => built(
-            ForceBeamColumn::new_3d(&n.idx, &c, ndm, sections, rule, t.kind, t.vecxz),
-            tag,
-            a,
-        ),
-        (Beam::Force, _) => built(
-            ForceBeamColumn::new_2d(&n.idx, &c, ndm, sections, rule, t.kind),
-            tag,
-            a,
-        ),
+        (Beam::Force | Beam::ForceCbdi, _) => {
+            let e = if ndm == 2 {
+                ForceBeamColumn::new_2d(&n.idx, &c, ndm, sections, rule, t.kind)
+            } else {
+                ForceBeamColumn::new_3d(&n.idx, &c, ndm, sections, rule, t.kind, t.vecxz)
+            };
+            let e = if kind == Beam::ForceCbdi {
+                e.and_then(|e| e.with_cbdi(rule))
+                    .and_then(|e| e.with_mass(opts.mass))
+            } else {
+                e
+            };
+            let e = match opts.iter {
+                Some(it) => e.and_then(|e| e.with_iteration(it)),
+                None => e,
+            };
+            built(e, tag, a)
+        }
     }
 }
 
