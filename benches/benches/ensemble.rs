@@ -3,8 +3,10 @@
 //! backend with 1 and 2 threads, on wgpu (whatever adapter `Wgpu::new` opens: llvmpipe
 //! where there is no GPU; skipped without one), and, in the same run, the serial adaptive
 //! event-driven solver of the rocking crate on the first systems of the same ensemble
-//! (its throughput in block-steps per second scales to any N). Figures: benches/README.md,
-//! "GPU ensembles".
+//! (its throughput in block-steps per second scales to any N). The timed run is
+//! `EnsembleBackend::run` on an ensemble built beforehand: the integration plus the run's
+//! fixed cost (thread pool, chunk set-up, result arrays), which `cpu-2t-one-step` measures
+//! alone (one motion step). Figures: benches/README.md, "GPU ensembles".
 //!
 //! `cargo bench -p seisfe-benches --bench ensemble`
 
@@ -86,6 +88,17 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| backend.run(e).expect("run"))
             });
         }
+        // the fixed cost of a run (chunk set-up, result arrays, thread pool): the same
+        // ensemble over one motion step, in blocks per second; the figures above include it
+        let one_step = EnsembleOptions {
+            t_end: Some(motions.dt()),
+            ..Default::default()
+        };
+        let e1 = Ensemble::new(&blocks(n), motions.clone(), one_step).expect("valid ensemble");
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_with_input(BenchmarkId::new("cpu-2t-one-step", n), &e1, |b, e| {
+            b.iter(|| backends[1].1.run(e).expect("run"))
+        });
         // the serial adaptive solver on the first SERIAL systems of the same ensemble
         let t_end = e.n_steps() as f64 * motions.dt();
         let gm = motions.ground_motion(0).expect("motion");

@@ -204,8 +204,22 @@ impl SysState {
     /// One RK4 step of size `gl.h` from `t0` with ground acceleration linear from `a_l`
     /// to `a_r`, with its uplift, impacts, overturning and peak. Inlined into its callers so
     /// that it compiles for the instruction set the CPU backend dispatches to.
+    ///
+    /// `first`: the caller's RK4 step over the whole of `[t0, t0 + h]` from the current
+    /// state on the current pivot, if it has it (the CPU backend's vectorised step, the
+    /// same operations), used instead of recomputing it; only for a rocking block
+    /// (`side ≠ 0`), else ignored.
     #[inline(always)]
-    pub(crate) fn substep(&mut self, b: &Block, gl: &Globals, t0: f64, a_l: f64, a_r: f64) {
+    pub(crate) fn substep(
+        &mut self,
+        b: &Block,
+        gl: &Globals,
+        t0: f64,
+        a_l: f64,
+        a_r: f64,
+        first: Option<Y>,
+    ) {
+        let mut first = first.filter(|_| self.side != 0.0);
         let h = gl.h;
         let mut pc = Piece {
             b,
@@ -237,7 +251,8 @@ impl SysState {
                 return;
             }
             let y0 = self.y;
-            let y1 = pc.rk4(y0, tau, hh);
+            // only the first piece of a step that starts rocking is `first`'s
+            let y1 = first.take().unwrap_or_else(|| pc.rk4(y0, tau, hh));
             let ov = self.side * b.overturn;
             if self.side * y1.th >= b.overturn {
                 let (s, yc) = pc.locate(y0, tau, 0.0, y0, hh, y1, ov, gl.newton);

@@ -97,12 +97,39 @@ impl Cpu {
         }
         let gl = e.globals();
         let every = e.options.history.as_ref().map_or(usize::MAX, |h| h.every);
-        let chunks: Vec<usize> = (0..e.len()).step_by(LANES).collect();
+        let n = e.len();
         let arch = pulp::Arch::new();
-        let per_chunk = chunks
+        // the results are written in place, chunk by chunk, in structure-of-arrays form
+        // (no per-chunk allocation, no second pass over the systems)
+        let mut r = EnsembleResult {
+            peak: vec![0.0; n],
+            peak_time: vec![0.0; n],
+            overturned: vec![false; n],
+            overturn_time: vec![0.0; n],
+            impacts: vec![0; n],
+            final_theta: vec![0.0; n],
+            final_omega: vec![0.0; n],
+            final_at_rest: vec![false; n],
+            alpha: e.alpha.clone(),
+            histories: Vec::new(),
+            backend: String::new(),
+            precision: Precision::F64,
+        };
+        let out = (
+            r.peak.par_chunks_mut(LANES),
+            r.peak_time.par_chunks_mut(LANES),
+            r.overturned.par_chunks_mut(LANES),
+            r.overturn_time.par_chunks_mut(LANES),
+            r.impacts.par_chunks_mut(LANES),
+            r.final_theta.par_chunks_mut(LANES),
+            r.final_omega.par_chunks_mut(LANES),
+            r.final_at_rest.par_chunks_mut(LANES),
+        );
+        let per_chunk: Vec<Vec<(usize, Vec<Y>)>> = out
             .into_par_iter()
-            .map(|first| {
-                let count = LANES.min(e.len() - first);
+            .enumerate()
+            .map(|(index, (pk, pt, ov, ot, im, th, om, rest))| {
+                let (first, count) = (index * LANES, pk.len());
                 let mut c = Chunk::new(e, first, count);
                 let kept: Vec<usize> = (0..count)
                     .filter(|&i| e.history_slot[c.system(i)].is_some())
@@ -131,24 +158,23 @@ impl Cpu {
                 if let Some(ctl) = control.filter(|c| !c.is_cancelled()) {
                     ctl.finished(count);
                 }
-                let states: Vec<SysState> = (0..count).map(|i| c.state(i)).collect();
-                let hist: Vec<(usize, Vec<Y>)> =
-                    kept.iter().map(|&i| c.system(i)).zip(hist).collect();
-                (states, hist)
+                for i in 0..count {
+                    let s: SysState = c.state(i);
+                    (pk[i], pt[i], ov[i], ot[i]) =
+                        (s.peak, s.peak_time, s.overturned, s.overturn_time);
+                    (im[i], th[i], om[i], rest[i]) = (s.impacts, s.y.th, s.y.om, s.side == 0.0);
+                }
+                kept.iter().map(|&i| c.system(i)).zip(hist).collect()
             })
-            .collect::<Vec<_>>();
+            .collect();
         if control.is_some_and(Control::is_cancelled) {
             return Err(EnsembleError::Cancelled);
         }
-        let mut per_system: Vec<SysState> = Vec::with_capacity(e.len());
-        let mut kept: Vec<Option<Vec<Y>>> = vec![None; e.len()];
-        for (states, hist) in per_chunk {
-            per_system.extend(states);
-            for (s, v) in hist {
-                kept[s] = Some(v);
-            }
+        let mut kept: Vec<Option<Vec<Y>>> = vec![None; n];
+        for (s, v) in per_chunk.into_iter().flatten() {
+            kept[s] = Some(v);
         }
-        let histories = e
+        r.histories = e
             .options
             .history
             .iter()
@@ -165,21 +191,7 @@ impl Cpu {
                 }
             })
             .collect();
-        let st = |f: fn(&SysState) -> f64| per_system.iter().map(f).collect();
-        Ok(EnsembleResult {
-            peak: st(|s| s.peak),
-            peak_time: st(|s| s.peak_time),
-            overturned: per_system.iter().map(|s| s.overturned).collect(),
-            overturn_time: st(|s| s.overturn_time),
-            impacts: per_system.iter().map(|s| s.impacts).collect(),
-            final_theta: st(|s| s.y.th),
-            final_omega: st(|s| s.y.om),
-            final_at_rest: per_system.iter().map(|s| s.side == 0.0).collect(),
-            alpha: e.alpha.clone(),
-            histories,
-            backend: String::new(),
-            precision: Precision::F64,
-        })
+        Ok(r)
     }
 }
 

@@ -8,8 +8,13 @@
 //! ground acceleration stays at or below `g tan α` over the step (Eq. 4.4) does nothing.
 //! Every other lane (uplift, impact Eq. 4.10, overturning, a turning point of θ) redoes
 //! the step from its start with the scalar scheme, so events are handled per lane with
-//! the same code as before. A chunk whose lanes are all overturned or quietly at rest
-//! skips the step.
+//! the same code as before; a lane that was rocking hands it the vectorised step as its
+//! first RK4 piece (the same operations), which saves one of the scalar scheme's RK4
+//! evaluations per event (one of two at a turning point). A chunk whose lanes are all
+//! overturned or quietly at rest skips the step. Each chunk goes through every motion
+//! step before the next chunk starts: its state stays in registers and L1, only the
+//! shared ground-motion samples stream (tested bit-identical to the plain schedule,
+//! one system and one step after the other, in `schedule_tests.rs`).
 
 use crate::ensemble::Ensemble;
 use crate::motions::MotionSet;
@@ -34,8 +39,9 @@ pub(crate) struct Chunk<'a> {
     side: V,
     peak: V,
     peak_time: V,
-    /// Overturned or padding.
-    dead: [bool; LANES],
+    /// 1 where the lane is overturned or padding, else 0 (f64 like the state, so that
+    /// the lane selection vectorises).
+    dead: V,
     overturn_time: V,
     impacts: [u32; LANES],
 }
@@ -87,7 +93,7 @@ impl<'a> Chunk<'a> {
             side: v(&|i| states[i].side),
             peak: v(&|i| states[i].peak),
             peak_time: v(&|i| states[i].peak_time),
-            dead: std::array::from_fn(|i| i >= count),
+            dead: v(&|i| if i >= count { 1.0 } else { 0.0 }),
             overturn_time: [0.0; LANES],
             impacts: [0; LANES],
             blocks,
@@ -101,7 +107,7 @@ impl<'a> Chunk<'a> {
 
     /// Whether every lane has overturned.
     pub fn all_dead(&self) -> bool {
-        self.dead.iter().all(|&d| d)
+        self.dead.iter().all(|&d| d != 0.0)
     }
 
     /// The state of lane `i` as the scalar scheme holds it.
@@ -116,7 +122,7 @@ impl<'a> Chunk<'a> {
             peak_time: self.peak_time[i],
             overturn_time: self.overturn_time[i],
             impacts: self.impacts[i],
-            overturned: self.dead[i],
+            overturned: self.dead[i] != 0.0,
         }
     }
 
@@ -128,7 +134,7 @@ impl<'a> Chunk<'a> {
         self.peak_time[i] = s.peak_time;
         self.overturn_time[i] = s.overturn_time;
         self.impacts[i] = s.impacts;
-        self.dead[i] = s.overturned;
+        self.dead[i] = if s.overturned { 1.0 } else { 0.0 };
     }
 
     /// Motion step `k`: all its RK4 steps for every live lane.
@@ -163,7 +169,7 @@ impl<'a> Chunk<'a> {
             let quiet = self.side[i] == 0.0
                 && a_l[i].abs() <= self.uplift[i]
                 && a_r[i].abs() <= self.uplift[i];
-            idle &= self.dead[i] || quiet;
+            idle &= (self.dead[i] != 0.0) | quiet;
         }
         if idle {
             return;
@@ -205,27 +211,42 @@ impl<'a> Chunk<'a> {
             o4[i] = om[i] + h * k3[i];
         }
         let k4 = accel(&self.np2, &alpha_s, &t4, &ge);
-        let mut slow = [false; LANES];
+        // 1 where the lane needs the scalar scheme
+        let mut slow = [0.0; LANES];
+        let mut th1 = [0.0; LANES];
+        let mut om1 = [0.0; LANES];
+        // branch-free (`&`, `|` and selects), so that it vectorises like the stages
         for i in 0..LANES {
-            let th1 = th[i] + h6 * (om[i] + 2.0 * o2[i] + 2.0 * o3[i] + o4[i]);
-            let om1 = om[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            th1[i] = th[i] + h6 * (om[i] + 2.0 * o2[i] + 2.0 * o3[i] + o4[i]);
+            om1[i] = om[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
             let s = self.side[i];
-            let sth = s * th1;
-            let smooth = s != 0.0 && sth >= 0.0 && sth < self.overturn[i] && om[i] * om1 >= 0.0;
+            let sth = s * th1[i];
+            let smooth =
+                (s != 0.0) & (sth >= 0.0) & (sth < self.overturn[i]) & (om[i] * om1[i] >= 0.0);
             let quiet =
-                s == 0.0 && a_l[i].abs() <= self.uplift[i] && a_r[i].abs() <= self.uplift[i];
-            let keep = smooth && !self.dead[i];
-            let up = keep && th1.abs() > self.peak[i];
-            self.th[i] = if keep { th1 } else { th[i] };
-            self.om[i] = if keep { om1 } else { om[i] };
-            self.peak[i] = if up { th1.abs() } else { self.peak[i] };
+                (s == 0.0) & (a_l[i].abs() <= self.uplift[i]) & (a_r[i].abs() <= self.uplift[i]);
+            let dead = self.dead[i] != 0.0;
+            let keep = smooth & !dead;
+            let up = keep & (th1[i].abs() > self.peak[i]);
+            self.th[i] = if keep { th1[i] } else { th[i] };
+            self.om[i] = if keep { om1[i] } else { om[i] };
+            self.peak[i] = if up { th1[i].abs() } else { self.peak[i] };
             self.peak_time[i] = if up { t0 + h } else { self.peak_time[i] };
-            slow[i] = !(smooth || quiet || self.dead[i]);
+            slow[i] = if smooth | quiet | dead { 0.0 } else { 1.0 };
+        }
+        if slow.iter().all(|&s| s == 0.0) {
+            return;
         }
         for i in 0..LANES {
-            if slow[i] {
+            if slow[i] != 0.0 {
+                // the scalar scheme from the step's start, reusing this step's RK4 (the
+                // same operations) where the lane was rocking
                 let mut st = self.state(i);
-                st.substep(&self.blocks[i], gl, t0, a_l[i], a_r[i]);
+                let first = Y {
+                    th: th1[i],
+                    om: om1[i],
+                };
+                st.substep(&self.blocks[i], gl, t0, a_l[i], a_r[i], Some(first));
                 self.set_state(i, &st);
             }
         }

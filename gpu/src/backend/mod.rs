@@ -4,6 +4,8 @@
 mod auto;
 mod cpu;
 mod lanes;
+#[cfg(test)]
+mod schedule_tests;
 
 pub use auto::{Backend, Selection};
 pub use cpu::Cpu;
