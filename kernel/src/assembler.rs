@@ -56,8 +56,8 @@ struct ElementWork {
     rayleigh: bool,
     /// The element's tangent is always `k_init` ([`Element::constant_tangent`]).
     constant: bool,
-    /// (local row * n + col, global slot, coefficient)
-    scatter: Vec<(u32, u32, f64)>,
+    /// (local row, local column, global slot, coefficient)
+    scatter: Vec<(u16, u16, u32, f64)>,
 }
 
 /// What the elements are evaluated for.
@@ -105,6 +105,12 @@ pub struct Assembler {
     symmetric_tangent: bool,
     parallel_threshold: usize,
     version: u64,
+}
+
+/// A local row or column index of the scatter map. An element's dense matrices of 65,536
+/// DOFs or more (32 GiB each) cannot be formed in the first place.
+fn local(i: usize) -> u16 {
+    u16::try_from(i).expect("an element of fewer than 65,536 DOFs")
 }
 
 fn zero(m: &mut Mat<f64>) {
@@ -235,7 +241,7 @@ impl Assembler {
                 for &(ea, ca) in dofs.eq_terms(di) {
                     for &(eb, cb) in dofs.eq_terms(dj) {
                         let slot = pattern.slot(ea, eb).expect("element entry in pattern");
-                        scatter.push(((i * n + j) as u32, slot as u32, ca * cb));
+                        scatter.push((local(i), local(j), slot as u32, ca * cb));
                     }
                 }
             }
@@ -513,10 +519,8 @@ impl Assembler {
                 .for_each(form);
         }
         for w in &self.work {
-            let n = w.dofs.len();
-            for &(ij, slot, c) in &w.scatter {
-                let (i, j) = (ij as usize / n, ij as usize % n);
-                values[slot as usize] += c * w.local[(i, j)];
+            for &(i, j, slot, c) in &w.scatter {
+                values[slot as usize] += c * w.local[(usize::from(i), usize::from(j))];
             }
         }
         let node_coef = cm + cc * domain_rayleigh.alpha_m;
@@ -659,9 +663,8 @@ impl Assembler {
         }
         for w in &self.work {
             if let Some(m) = &w.mass {
-                let n = w.dofs.len();
-                for &(ij, slot, c) in &w.scatter {
-                    values[slot as usize] += c * m[(ij as usize / n, ij as usize % n)];
+                for &(i, j, slot, c) in &w.scatter {
+                    values[slot as usize] += c * m[(usize::from(i), usize::from(j))];
                 }
             }
         }

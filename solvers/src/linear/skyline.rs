@@ -13,10 +13,12 @@ use super::pivot::{Definiteness, PivotRule, DEFAULT_PIVOT_TOLERANCE};
 /// [`SolveError::Singular`] at equation `i`. Reads only the lower triangle of the values.
 ///
 /// Row `i` of `L` is stored from column `first[i]` (its first structural non-zero) to the
-/// diagonal, which holds `d_i`. With `g_ij = l_ij d_j`, the factorization is the row-wise
-/// Crout recurrence `g_ij = a_ij - sum_{k<j} g_ik l_jk`, `l_ij = g_ij / d_j`,
-/// `d_i = a_ii - sum_{j<i} g_ij l_ij`, and only the overlap of two rows' profiles enters
-/// each sum.
+/// diagonal, which holds `d_i`. With `g_ij = l_ij d_j`, the factorization eliminates one
+/// column at a time (right-looking): at step `k`, `d_k` is final, and every row `i > k` whose
+/// profile reaches column `k` takes `l_ik = g_ik / d_k` and updates its entries of the
+/// columns `k < j <= i`, `a_ij -= l_ik g_jk` (the same sums as the row-wise Crout recurrence
+/// `g_ij = a_ij - sum_{k<j} g_ik l_jk`, each row's update a contiguous `axpy`). The
+/// envelope holds all fill, so nothing outside the profile is ever written.
 #[derive(Debug)]
 pub struct SkylineLdlt {
     rule: PivotRule,
@@ -26,11 +28,18 @@ pub struct SkylineLdlt {
     /// Start of each row in `store`; the row ends with its diagonal.
     start: Vec<usize>,
     store: Vec<f64>,
-    /// Destination in `store` of each stored value of the pattern (`usize::MAX`: upper
-    /// triangle, not read).
-    slot: Vec<usize>,
+    /// (position in the values, destination in `store`) of each lower-triangle entry of
+    /// the pattern (the upper triangle is not read).
+    slot: Vec<(u32, u32)>,
     nnz: usize,
     diag: Vec<f64>,
+    /// `1 / d_i` of the factors (products instead of divisions in the factorization and
+    /// the solves).
+    inv_d: Vec<f64>,
+    /// Last row with an entry in each column (the column itself when none).
+    last: Vec<usize>,
+    /// Column `k` of `L D` below the diagonal during the factorization.
+    column: Vec<f64>,
     analyzed: bool,
     factored: bool,
 }
@@ -56,6 +65,9 @@ impl SkylineLdlt {
             slot: Vec::new(),
             nnz: 0,
             diag: Vec::new(),
+            inv_d: Vec::new(),
+            last: Vec::new(),
+            column: Vec::new(),
             analyzed: false,
             factored: false,
         }
@@ -66,6 +78,29 @@ impl SkylineLdlt {
         let first = first_columns(pattern);
         first.iter().enumerate().map(|(i, &f)| i - f + 1).sum()
     }
+}
+
+/// `sum_k a_k b_k` in four interleaved partial sums (`k mod 4`), added pairwise at the
+/// end: independent additions the processor overlaps, where one running sum waits for each
+/// previous addition (the profile's dot products are most of the factorization's time).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut s0, mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0, 0.0);
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in a4.zip(b4) {
+        s0 += x[0] * y[0];
+        s1 += x[1] * y[1];
+        s2 += x[2] * y[2];
+        s3 += x[3] * y[3];
+    }
+    (s0 + s1) + (s2 + s3) + tail
 }
 
 /// First column of each row's lower-triangle entries (the row itself when it has none).
@@ -97,17 +132,34 @@ impl LinearSolver for SkylineLdlt {
             len += i - f + 1;
         }
         self.start.push(len);
-        self.slot = vec![usize::MAX; pattern.nnz()];
+        let index = |i: usize| {
+            u32::try_from(i).map_err(|_| {
+                SolveError::Usage(format!(
+                    "SkylineLdlt: {len} profile entries are more than it indexes (2^32)"
+                ))
+            })
+        };
+        self.slot.clear();
         for c in 0..n {
             for p in pattern.col_ptr[c]..pattern.col_ptr[c + 1] {
                 let r = pattern.row_idx[p];
                 if r >= c {
-                    self.slot[p] = self.start[r] + (c - self.first[r]);
+                    let dest = self.start[r] + (c - self.first[r]);
+                    self.slot.push((index(p)?, index(dest)?));
                 }
             }
         }
         self.store = vec![0.0; len];
         self.diag = vec![0.0; n];
+        self.inv_d = vec![0.0; n];
+        self.last = (0..n).collect();
+        for (i, &f) in self.first.iter().enumerate() {
+            for c in f..i {
+                self.last[c] = self.last[c].max(i);
+            }
+        }
+        let height = self.last.iter().enumerate().map(|(c, &l)| l - c).max();
+        self.column = vec![0.0; height.unwrap_or(0)];
         self.n = n;
         self.nnz = pattern.nnz();
         self.analyzed = true;
@@ -119,44 +171,51 @@ impl LinearSolver for SkylineLdlt {
         csc::check_values(self.name(), self.analyzed.then_some(self.nnz), values)?;
         self.factored = false;
         self.store.iter_mut().for_each(|x| *x = 0.0);
-        for (&s, &v) in self.slot.iter().zip(values) {
-            if s != usize::MAX {
-                self.store[s] = v;
-            }
+        for &(p, dest) in &self.slot {
+            self.store[dest as usize] = values[p as usize];
         }
         for i in 0..self.n {
             self.diag[i] = self.store[self.start[i + 1] - 1].abs();
         }
         let fallback = self.diag.iter().fold(0.0, |m: f64, &d| m.max(d));
-        for i in 0..self.n {
-            let (fi, si) = (self.first[i], self.start[i]);
-            let (done, rest) = self.store.split_at_mut(si);
-            let row_i = &mut rest[..=i - fi];
-            // g_ij = a_ij - sum_k g_ik l_jk over the overlap of the two profiles
-            for j in fi..i {
-                let (fj, sj) = (self.first[j], self.start[j]);
-                let k0 = fi.max(fj);
-                let row_j = &done[sj + (k0 - fj)..sj + (j - fj)];
-                let gi = &row_i[k0 - fi..j - fi];
-                let s: f64 = gi.iter().zip(row_j).map(|(g, l)| g * l).sum();
-                row_i[j - fi] -= s;
-            }
-            // l_ij = g_ij / d_j and d_i = a_ii - sum_j g_ij l_ij
-            let mut d = row_i[i - fi];
-            for j in fi..i {
-                let dj = done[self.start[j + 1] - 1];
-                let g = row_i[j - fi];
-                let l = g / dj;
-                d -= g * l;
-                row_i[j - fi] = l;
-            }
-            let scale = if self.diag[i] > 0.0 {
-                self.diag[i]
+        // right-looking: at step k, d_k is final; the rows below with an entry in column k
+        // (first[i] <= k) take l_ik = g_ik / d_k and update their entries of columns
+        // k+1..=i, a_ij -= l_ik g_jk: one contiguous `axpy` per row
+        for k in 0..self.n {
+            let d = self.store[self.start[k + 1] - 1];
+            let scale = if self.diag[k] > 0.0 {
+                self.diag[k]
             } else {
                 fallback
             };
-            self.rule.check(i, d, scale)?;
-            row_i[i - fi] = d;
+            self.rule.check(k, d, scale)?;
+            let inv_d = 1.0 / d;
+            self.inv_d[k] = inv_d;
+            let last = self.last[k];
+            if last == k {
+                continue;
+            }
+            // g_jk of the rows k+1..=last (zero where a row starts after column k)
+            let g = &mut self.column[..last - k];
+            for (gj, j) in g.iter_mut().zip(k + 1..) {
+                *gj = if self.first[j] <= k {
+                    self.store[self.start[j] + (k - self.first[j])]
+                } else {
+                    0.0
+                };
+            }
+            for (i, &gik) in (k + 1..=last).zip(g.iter()) {
+                if self.first[i] > k {
+                    continue;
+                }
+                let l = gik * inv_d;
+                let row = &mut self.store[self.start[i] + (k - self.first[i])..self.start[i + 1]];
+                row[0] = l;
+                // row[1..] holds columns k+1..=i; g[..i-k] the g_jk of j = k+1..=i
+                for (a, &gj) in row[1..].iter_mut().zip(&g[..i - k]) {
+                    *a -= l * gj;
+                }
+            }
         }
         self.factored = true;
         Ok(())
@@ -173,12 +232,11 @@ impl LinearSolver for SkylineLdlt {
         for i in 0..self.n {
             let (fi, si) = (self.first[i], self.start[i]);
             let l = &self.store[si..si + (i - fi)];
-            let s: f64 = l.iter().zip(&b[fi..i]).map(|(l, y)| l * y).sum();
-            b[i] -= s;
+            b[i] -= dot(l, &b[fi..i]);
         }
         // D z = y
-        for i in 0..self.n {
-            b[i] /= self.store[self.start[i + 1] - 1];
+        for (x, inv_d) in b.iter_mut().zip(&self.inv_d) {
+            *x *= inv_d;
         }
         // L^T x = z, column by column of L^T (row by row of L)
         for i in (0..self.n).rev() {
@@ -233,6 +291,47 @@ mod tests {
             (0..n).map(|i| i.min(band) + 1).sum::<usize>()
         );
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut b = vec![0.0; n];
+        p.mul_vec(&v, &x, &mut b);
+        let mut s = SkylineLdlt::new();
+        s.analyze(&p).unwrap();
+        s.factor(&v).unwrap();
+        s.solve(&mut b).unwrap();
+        for (xi, bi) in x.iter().zip(&b) {
+            assert!((xi - bi).abs() < 1e-13, "{xi} vs {bi}");
+        }
+    }
+
+    #[test]
+    fn an_irregular_profile_is_solved_to_rounding() {
+        // rows whose profiles start anywhere (not monotone), with holes inside them: the
+        // elimination must fill exactly the envelope
+        let n = 60;
+        let mut rng = SplitMix64::new(11);
+        let mut dense = vec![vec![0.0; n]; n];
+        for i in 0..n {
+            let reach = ((rng.next_signed().abs() * 12.0) as usize).min(i);
+            for j in i - reach..i {
+                if j == i - reach || rng.next_signed() > 0.3 {
+                    let v = rng.next_signed();
+                    dense[i][j] = v;
+                    dense[j][i] = v;
+                }
+            }
+            dense[i][i] = 30.0 + rng.next_signed();
+        }
+        let entries: Vec<(usize, usize)> = (0..n)
+            .flat_map(|c| (0..n).map(move |r| (r, c)))
+            .filter(|&(r, c)| dense[r][c] != 0.0)
+            .collect();
+        let p = SparsityPattern::from_entries(n, entries);
+        let mut v = vec![0.0; p.nnz()];
+        for c in 0..n {
+            for s in p.col_ptr[c]..p.col_ptr[c + 1] {
+                v[s] = dense[p.row_idx[s]][c];
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.71).cos()).collect();
         let mut b = vec![0.0; n];
         p.mul_vec(&v, &x, &mut b);
         let mut s = SkylineLdlt::new();
