@@ -12,8 +12,16 @@ use std::hint::black_box;
 use std::time::Duration;
 
 /// Element state determination on the calling thread only, and in parallel (rayon, all
-/// cores: `Analysis::set_parallel_threshold`).
+/// cores: `Analysis::set_parallel_threshold`), the analysis running inside the pool as
+/// `seisfe run --threads N` runs it (the calling thread one of the workers).
 const THREADING: [(&str, usize); 2] = [("1_thread", usize::MAX), ("parallel", 0)];
+
+/// The pool of every core the benchmarks run in.
+fn pool() -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .build()
+        .expect("thread pool")
+}
 
 fn wall_cyclic(c: &mut Criterion) {
     // model.py's section (fig5.2 checks it against the reference's fiber list)
@@ -22,10 +30,14 @@ fn wall_cyclic(c: &mut Criterion) {
     let mut g = c.benchmark_group("fiber_cyclic");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     for (name, threshold) in THREADING {
+        let pool = pool();
         g.bench_function(format!("force_6048_steps_{name}"), |b| {
             b.iter(|| {
                 let mut d = domain.clone();
-                fiber_wall::run_cyclic(&mut d, top, usize::MAX, false, Some(threshold)).unwrap()
+                pool.install(|| {
+                    fiber_wall::run_cyclic(&mut d, top, usize::MAX, false, Some(threshold))
+                })
+                .unwrap()
             })
         });
     }
@@ -41,12 +53,13 @@ fn frame_fiber(c: &mut Criterion) {
     let mut g = c.benchmark_group("frame9_fiber");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     for (name, threshold) in THREADING {
+        let pool = pool();
         g.bench_function(format!("fiber_sf1_2000_steps_{name}"), |b| {
             b.iter(|| {
                 let mut d = prepared.domain.clone();
                 let mut an = frame9::transient(108).unwrap();
                 an.set_parallel_threshold(threshold);
-                an.analyze(&mut d, prepared.steps, prepared.dt, &mut [])
+                pool.install(|| an.analyze(&mut d, prepared.steps, prepared.dt, &mut []))
                     .unwrap()
             })
         });

@@ -45,6 +45,10 @@ enum Command {
         /// to the checkpoint's step, and goes on from there.
         #[arg(long, value_name = "FILE")]
         resume: Option<PathBuf>,
+        /// Threads for the element state determination (default: every core). The results
+        /// are the same for every number.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+        threads: Option<u16>,
     },
     /// Builds the model of a script or model file without analysing it and reports problems.
     Check {
@@ -235,6 +239,24 @@ fn run(
     ExitCode::from(code)
 }
 
+/// Runs `job` on a pool of `threads` threads (default: every core), the calling thread of
+/// the analysis being one of them: the elements of a model whose state determination is
+/// worth it ([`seisfe::kernel::Element::state_cost`]) are updated on all of them, the rest of
+/// each iteration on the one that runs the script.
+fn with_threads(threads: Option<u16>, job: impl FnOnce() -> ExitCode + Send) -> ExitCode {
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        pool = pool.num_threads(usize::from(n));
+    }
+    match pool.build() {
+        Ok(pool) => pool.install(job),
+        Err(e) => {
+            eprintln!("error: cannot start the thread pool of --threads: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
 /// Runs the `seisfe` command line (arguments from the process) with `registry`: what
 /// `seisfe`'s own `main` does with [`Registry::builtin`], and what a downstream binary does
 /// with a registry holding its own components as well.
@@ -247,8 +269,9 @@ pub fn main_with(registry: Registry) -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
-    // MPI, when a launcher started the process; finalised when this returns
-    let _mpi = crate::parallel::Mpi::start();
+    // MPI, when a launcher started the process, on the thread that runs the work (`run`
+    // starts it on its pool's thread); finalised when this returns
+    let _mpi = (!matches!(cli.command, Command::Run { .. })).then(crate::parallel::Mpi::start);
     match cli.command {
         Command::Ensemble {
             plan,
@@ -288,12 +311,16 @@ pub fn main_with(registry: Registry) -> ExitCode {
             checkpoint,
             checkpoint_every,
             resume,
+            threads,
         } => {
             let ck = CheckpointArgs {
                 write: checkpoint.map(|p| (absolute(&p), checkpoint_every)),
                 resume: resume.map(|p| absolute(&p)),
             };
-            run(&registry, &script, out, false, quiet, ck)
+            with_threads(threads, || {
+                let _mpi = crate::parallel::Mpi::start();
+                run(&registry, &script, out, false, quiet, ck)
+            })
         }
         Command::Check { script } => run(
             &registry,

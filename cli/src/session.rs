@@ -273,7 +273,7 @@ impl Session {
         let command = COMMANDS
             .get(name)
             .ok_or_else(|| CliError::input(name, "unknown OpenSees command"))?;
-        (command.run)(self, &mut Args::new(name, words))
+        (command.run)(self, &mut Args::new(command.name, words))
     }
 
     fn end_body(&mut self) -> Result<Reply, CliError> {

@@ -62,11 +62,11 @@ pub trait Element: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     fn num_dof(&self) -> usize {
         self.nodes().len() * self.ndf()
     }
-    /// Relative cost of one [`Element::update`], in units of an elastic element's (default 1).
-    /// The assembler updates the elements in parallel when their total cost reaches its
-    /// threshold ([`crate::Analysis::set_parallel_threshold`]). The built-in elements keep
-    /// the default: on the 2-core machine of `benches/README.md` the fiber models ran
-    /// slower in parallel than on one thread.
+    /// Relative cost of one [`Element::update`], in units of an elastic element's (default 1;
+    /// a beam-column with fiber sections: its fibers over all integration points). The
+    /// assembler updates the elements in parallel when their total cost reaches its
+    /// threshold ([`crate::Analysis::set_parallel_threshold`]), on the threads of the rayon
+    /// pool the analysis runs in (`seisfe run --threads N`).
     fn state_cost(&self) -> usize {
         1
     }

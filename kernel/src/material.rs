@@ -139,6 +139,13 @@ pub trait Section: Send + Sync + dyn_clone::DynClone + std::fmt::Debug {
     }
     /// Sets the trial deformation (length `order()`), from the committed state.
     fn set_trial(&mut self, deformation: &[f64]) -> Result<(), MaterialError>;
+    /// Relative cost of one [`Section::set_trial`], in uniaxial material updates (default 1;
+    /// a fiber section: its fibers). Elements add their sections' costs up in
+    /// [`crate::Element::state_cost`], which decides whether a model's elements are updated
+    /// in parallel.
+    fn state_cost(&self) -> usize {
+        1
+    }
     /// Trial deformation.
     fn deformation(&self) -> &[f64];
     /// Trial stress resultants.

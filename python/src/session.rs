@@ -58,7 +58,7 @@ impl Session {
     fn run(&mut self, name: &str, words: Vec<String>) -> PyResult<(bool, String)> {
         if MATERIAL_TEST.contains(&name) {
             return self
-                .material_test(&mut Args::new(name, words))
+                .material_test(&mut Args::new(name.to_owned(), words))
                 .map(|v| (false, v))
                 .map_err(|e| SeisfeError::new_err(e.to_string()));
         }

@@ -42,8 +42,31 @@ fn failed(plan: &Plan, case: &Case, status: Status, error: String) -> Row {
     }
 }
 
+/// Stack of the thread a case runs on: Tcl recursion and the kernel's solvers get the room
+/// the main thread has.
+pub(super) const STACK: usize = 32 << 20;
+
+thread_local! {
+    /// A one-thread pool per thread that runs cases: a study's parallelism is its cases (one
+    /// per core, or one per rank), so a case's elements are updated on its own thread, not on
+    /// the process's pool of every core.
+    static SERIAL: Option<rayon::ThreadPool> = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .stack_size(STACK)
+        .build()
+        .ok();
+}
+
 /// Runs `case` of `plan` and gives its row; never panics.
 pub fn run(plan: &Plan, case: &Case, cx: &Context) -> Row {
+    SERIAL.with(|pool| match pool {
+        Some(pool) => pool.install(|| run_here(plan, case, cx)),
+        None => run_here(plan, case, cx),
+    })
+}
+
+/// [`run`] on the calling thread.
+fn run_here(plan: &Plan, case: &Case, cx: &Context) -> Row {
     let start = Instant::now();
     let mut row = catch_unwind(AssertUnwindSafe(|| analyse(plan, case, cx))).unwrap_or_else(|p| {
         let message = p

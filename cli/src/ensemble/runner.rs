@@ -8,10 +8,6 @@ use super::results::Row;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-/// Stack of a worker thread: Tcl recursion and the kernel's solvers get the room the main
-/// thread has.
-const STACK: usize = 32 << 20;
-
 /// Runs the cases `order` (indices into `cases`) on `jobs` threads, calling `sink` with
 /// each row on this thread as it ends (and whether more rows are already waiting).
 pub fn run_local(
@@ -29,7 +25,7 @@ pub fn run_local(
             let (tx, next) = (tx.clone(), &next);
             std::thread::Builder::new()
                 .name(format!("case-{w}"))
-                .stack_size(STACK)
+                .stack_size(case::STACK)
                 .spawn_scoped(scope, move || loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     let Some(&i) = order.get(k) else { break };

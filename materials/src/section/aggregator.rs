@@ -120,6 +120,9 @@ impl SectionAggregator {
 }
 
 impl Section for SectionAggregator {
+    fn state_cost(&self) -> usize {
+        self.base.as_ref().map_or(0, |b| b.state_cost()) + self.materials.len()
+    }
     fn save_state(
         &self,
         w: &mut seisfe_kernel::snapshot::StateWriter,

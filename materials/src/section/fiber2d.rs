@@ -61,6 +61,9 @@ impl FiberSection2d {
 }
 
 impl Section for FiberSection2d {
+    fn state_cost(&self) -> usize {
+        self.set.fibers.len()
+    }
     fn save_state(
         &self,
         w: &mut seisfe_kernel::snapshot::StateWriter,

@@ -110,6 +110,9 @@ impl FiberSection3d {
 }
 
 impl Section for FiberSection3d {
+    fn state_cost(&self) -> usize {
+        self.set.fibers.len()
+    }
     fn save_state(
         &self,
         w: &mut seisfe_kernel::snapshot::StateWriter,
