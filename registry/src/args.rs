@@ -1,12 +1,16 @@
 //! A cursor over the words of one OpenSees command, with typed readers that name the
 //! command and the argument in their errors.
 
+use std::borrow::Cow;
+
 use crate::error::Error;
 
 /// The arguments of one command (the command word itself excluded).
 #[derive(Clone, Debug)]
 pub struct Args {
-    command: String,
+    /// The command name of the messages: borrowed for a table's command (no allocation on
+    /// the `analyze 1` path), owned once renamed.
+    command: Cow<'static, str>,
     words: Vec<String>,
     pos: usize,
 }
@@ -17,9 +21,21 @@ fn parse_number(word: &str) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
+/// `word` as a non-negative integer that fits a `u32`: plain digits directly, otherwise any
+/// number with no fraction (`2.0`, `1e3`), as Tcl scripts write counts and tags.
+fn parse_count(word: &str) -> Option<usize> {
+    if let Ok(v) = word.parse::<u32>() {
+        return Some(v as usize);
+    }
+    match parse_number(word) {
+        Some(v) if v >= 0.0 && v.fract() == 0.0 && v <= f64::from(u32::MAX) => Some(v as usize),
+        _ => None,
+    }
+}
+
 impl Args {
     /// The words of `command`.
-    pub fn new(command: impl Into<String>, words: Vec<String>) -> Self {
+    pub fn new(command: impl Into<Cow<'static, str>>, words: Vec<String>) -> Self {
         Self {
             command: command.into(),
             words,
@@ -33,7 +49,7 @@ impl Args {
     }
 
     /// Renames the command in messages (after reading a sub-type word).
-    pub fn rename(&mut self, name: impl Into<String>) {
+    pub fn rename(&mut self, name: impl Into<Cow<'static, str>>) {
         self.command = name.into();
     }
 
@@ -64,12 +80,17 @@ impl Args {
 
     /// The next word, required.
     pub fn word(&mut self, what: &str) -> Result<String, Error> {
-        match self.words.get(self.pos) {
-            Some(w) => {
-                self.pos += 1;
-                Ok(w.clone())
-            }
-            None => Err(self.error(format!("missing argument '{what}'"))),
+        let i = self.advance(what)?;
+        Ok(self.words[i].clone())
+    }
+
+    /// The position of the next word, consumed (the numeric readers parse it in place).
+    fn advance(&mut self, what: &str) -> Result<usize, Error> {
+        if self.pos < self.words.len() {
+            self.pos += 1;
+            Ok(self.pos - 1)
+        } else {
+            Err(self.error(format!("missing argument '{what}'")))
         }
     }
 
@@ -84,8 +105,9 @@ impl Args {
 
     /// The next word as a finite number.
     pub fn f64(&mut self, what: &str) -> Result<f64, Error> {
-        let w = self.word(what)?;
-        parse_number(&w)
+        let i = self.advance(what)?;
+        let w = &self.words[i];
+        parse_number(w)
             .ok_or_else(|| self.error(format!("'{what}' must be a finite number, got '{w}'")))
     }
 
@@ -100,13 +122,13 @@ impl Args {
 
     /// The next word as a non-negative integer (a tag, a count).
     pub fn usize(&mut self, what: &str) -> Result<usize, Error> {
-        let w = self.word(what)?;
-        match parse_number(&w) {
-            Some(v) if v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64 => Ok(v as usize),
-            _ => Err(self.error(format!(
+        let i = self.advance(what)?;
+        let w = &self.words[i];
+        parse_count(w).ok_or_else(|| {
+            self.error(format!(
                 "'{what}' must be a non-negative integer, got '{w}'"
-            ))),
-        }
+            ))
+        })
     }
 
     /// The next word as a tag.

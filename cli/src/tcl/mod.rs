@@ -42,6 +42,31 @@ fn new_string_obj(s: &str) -> Result<*mut ffi::TclObj, String> {
     Ok(unsafe { ffi::Tcl_NewStringObj(s.as_ptr().cast(), len) })
 }
 
+/// A command's result: a Tcl integer when `value` is one as Tcl writes it (`0`, `-3`: an
+/// `analyze` status, a count), so that the script's `if {$ok != 0}` need not parse it; its
+/// text is the same. Any other value is a string.
+fn new_value_obj(value: &str) -> Result<*mut ffi::TclObj, String> {
+    match canonical_integer(value) {
+        // SAFETY: creating an object has no precondition.
+        Some(v) => Ok(unsafe { ffi::Tcl_NewWideIntObj(v) }),
+        None => new_string_obj(value),
+    }
+}
+
+/// `text` as an integer when it is written as Tcl writes one: `0`, or an optional `-` and
+/// digits without a leading zero (at most 18, so it fits an `i64`).
+fn canonical_integer(text: &str) -> Option<i64> {
+    let digits = text.strip_prefix('-').unwrap_or(text);
+    let canonical = match digits.as_bytes() {
+        [b'0'] => text == "0",
+        [first, rest @ ..] => {
+            *first != b'0' && rest.len() < 18 && digits.bytes().all(|b| b.is_ascii_digit())
+        }
+        [] => false,
+    };
+    canonical.then(|| text.parse().ok()).flatten()
+}
+
 /// The string of a Tcl object.
 ///
 /// # Safety
@@ -57,7 +82,10 @@ unsafe fn obj_string(obj: *mut ffi::TclObj) -> String {
     }
     // SAFETY: Tcl guarantees `bytes` points to `len` initialised bytes (see above).
     let slice = unsafe { std::slice::from_raw_parts(bytes.cast::<u8>(), len as usize) };
-    String::from_utf8_lossy(slice).into_owned()
+    match std::str::from_utf8(slice) {
+        Ok(text) => text.to_owned(),
+        Err(_) => String::from_utf8_lossy(slice).into_owned(),
+    }
 }
 
 /// Calls the boxed [`Command`] behind `client_data` with the command's words.
@@ -88,7 +116,7 @@ unsafe extern "C" fn call_command(
         .unwrap_or_else(|_| Err("internal error: the command panicked".to_string()));
     let (code, result) = match outcome {
         Ok(TclResult::List(list)) => (ffi::TCL_OK, list_obj(&list)),
-        Ok(TclResult::Value(value)) => (ffi::TCL_OK, new_string_obj(&value)),
+        Ok(TclResult::Value(value)) => (ffi::TCL_OK, new_value_obj(&value)),
         Err(message) => (ffi::TCL_ERROR, new_string_obj(&message)),
     };
     match result {
@@ -244,6 +272,36 @@ impl Drop for Interp {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_integers_as_tcl_writes_them_become_tcl_integers() {
+        for (text, value) in [("0", Some(0)), ("-3", Some(-3)), ("17", Some(17))] {
+            assert_eq!(canonical_integer(text), value, "{text}");
+        }
+        for text in [
+            "",
+            "-",
+            "-0",
+            "007",
+            "+1",
+            "1.0",
+            "1e3",
+            " 1",
+            "0x10",
+            "12345678901234567890",
+        ] {
+            assert_eq!(canonical_integer(text), None, "{text}");
+        }
+        // the script sees the same text either way
+        let interp = Interp::new().unwrap();
+        interp
+            .create_command("status", |w| Ok(TclResult::Value(w.join(""))))
+            .unwrap();
+        for text in ["0", "-3", "007", "1.0"] {
+            assert_eq!(interp.eval(&format!("status {text}")).unwrap(), text);
+        }
+        assert_eq!(interp.eval("expr {[status -3] + 1}").unwrap(), "-2");
+    }
 
     #[test]
     fn variables_arrive_verbatim() {
