@@ -5,30 +5,55 @@ the child), and the largest difference between the files both wrote, relative to
 of each file.
 
     benches/opensees/time_tcl.py SCRIPT [NAME=VALUE ...] [--opensees PYTHON] [--seisfe BIN]
-        [--runs N] [--skip-opensees]
+        [--runs N] [--skip-opensees] [--timeout S] [--json FILE]
 
-NAME=VALUE pairs go to the environment (frame3d.tcl reads NX NY NZ STEPS SYSTEM,
-examples/opensees/shear8.tcl reads LOOP). The best of N runs is reported for each code.
+NAME=VALUE pairs go to the environment (frame3d.tcl reads NX NY NZ STEPS GRAV KIND NIP NF
+SYSTEM, examples/opensees/shear8.tcl reads LOOP). The best of N runs is reported for each code.
+A script that writes the file `$TIMING` (set to `timing.txt` in each run's folder) with
+"first_step_s later_steps later_s", as frame3d.tcl does,
+also gets its time per step reported: the later steps' time divided by their number.
+`--timeout S` stops OpenSees after S seconds (reported as not finished, seisfe still timed).
+`--json FILE` appends one line per run of the comparison (both codes) to FILE.
 """
 import argparse
+import json
 import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
 
-def run(cmd, env, cwd):
-    """Wall time and peak resident memory (KB) of one run of `cmd` (wait4 on the child)."""
+def run(cmd, env, cwd, timeout=None):
+    """Wall time, peak resident memory (KB) of one run of `cmd` (wait4 on the child) and its
+    step times, or None when it ran past `timeout` seconds (then it is killed)."""
+    env = dict(env, TIMING=str(Path(cwd, "timing.txt")))
     t0 = time.perf_counter()
     p = subprocess.Popen(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
+    timer = threading.Timer(timeout, p.kill) if timeout else None
+    if timer:
+        timer.start()
     _, status, usage = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
+    if timer:
+        timer.cancel()
+        if wall >= timeout:
+            return None
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit(f"{' '.join(cmd)} failed:\n{p.stderr.read()[-2000:]}")
-    return wall, usage.ru_maxrss
+    return wall, usage.ru_maxrss, step_times(cwd)
+
+
+def step_times(cwd):
+    """(first step s, later steps' s per step) from the script's timing.txt, if it wrote one."""
+    path = Path(cwd, "timing.txt")
+    if not path.exists():
+        return None
+    first, n, later = (float(x) for x in path.read_text().split())
+    return first, (later / n if n > 0 else first)
 
 
 def read(path):
@@ -55,6 +80,8 @@ def main():
     ap.add_argument("--seisfe", default="target/release/seisfe")
     ap.add_argument("--runs", type=int, default=1)
     ap.add_argument("--skip-opensees", action="store_true")
+    ap.add_argument("--timeout", type=float, help="seconds after which OpenSees is stopped")
+    ap.add_argument("--json", help="append the results as one JSON line to this file")
     a = ap.parse_args()
     env = dict(os.environ)
     for v in a.vars:
@@ -71,14 +98,28 @@ def main():
         if not a.skip_opensees:
             cmds["opensees"] = [a.opensees, "-m", "opensees", script]
         for name in sorted(cmds, reverse=True):  # seisfe first, then opensees
-            best = min(run(cmds[name], env, dirs[name]) for _ in range(a.runs))
+            timeout = a.timeout if name == "opensees" else None
+            runs = [run(cmds[name], env, dirs[name], timeout) for _ in range(a.runs)]
+            if None in runs:
+                print(f"{name}: did not finish within {timeout:.0f} s", flush=True)
+                results[name] = None
+                continue
+            best = min(runs)
             results[name] = best
-            print(f"{name}: {best[0]:.2f} s, {best[1] / 1024:.0f} MB", flush=True)
-        if "opensees" in results:
+            steps = "" if best[2] is None else \
+                f", first step {best[2][0]:.3g} s, then {best[2][1]:.3g} s/step"
+            print(f"{name}: {best[0]:.2f} s, {best[1] / 1024:.0f} MB{steps}", flush=True)
+        agree = None
+        if results.get("opensees"):
             ratio = results["opensees"][0] / results["seisfe"][0]
             mem = results["seisfe"][1] / results["opensees"][1]
-            print(f"speed-up {ratio:.1f}x, memory {mem:.2f}x of OpenSees's;"
-                  f" files agree to {compare(dirs['opensees'], dirs['seisfe'])}")
+            agree = compare(dirs['opensees'], dirs['seisfe'])
+            print(f"speed-up {ratio:.1f}x, memory {mem:.2f}x of OpenSees's; files agree to {agree}")
+        if a.json:
+            with open(a.json, "a") as f:
+                f.write(json.dumps({"script": a.script, "vars": a.vars, "agree": agree,
+                                    "load": open("/proc/loadavg").read().split()[:3],
+                                    "results": results}) + "\n")
 
 
 if __name__ == "__main__":

@@ -17,7 +17,8 @@ fn fixtures() -> PathBuf {
 
 /// A fresh folder holding `script` (and the components it sources).
 fn workspace(name: &str, script: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("seisfe-ck-{name}-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("seisfe-ck-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::copy(
@@ -344,6 +345,17 @@ proptest! {
             INTEGRATORS[integrator]
         );
         let dir = workspace("random", &script);
+        // the property is about resuming: a random model whose analysis gives up (a fiber
+        // column's Newton cycling between branches, as it does in the uninterrupted run of
+        // the code before and after any checkpoint) is outside it
+        let probe = seisfe(&dir, "probe", &[]);
+        let gave_up = !probe.status.success()
+            && String::from_utf8_lossy(&probe.stderr).contains("analysis failed");
+        if gave_up {
+            std::fs::remove_dir_all(&dir).unwrap();
+        }
+        prop_assume!(!gave_up, "the uninterrupted analysis gives up");
+        std::fs::remove_dir_all(dir.join("probe")).unwrap();
         // a checkpoint strictly inside the run
         let every = 1 + stop % (steps - 1);
         let files = check_resume(&dir, every);

@@ -108,7 +108,8 @@ fn singular_stiffness_names_the_dof() {
 
 #[test]
 fn nan_in_a_ground_motion_file() {
-    let dir = std::env::temp_dir().join(format!("seisfe-bad-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("seisfe-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("bad.AT2");
     std::fs::write(

@@ -21,7 +21,8 @@ fn csv_keeps_every_committed_step_when_the_run_stops() {
         accel: Box::new(FnSeries::new("ag", ag)),
     })
     .unwrap();
-    let dir = std::env::temp_dir().join(format!("seisfe-rec-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("seisfe-rec-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("roof.csv");
     let header = NodeRecorder::header(&[NodeTag(1), NodeTag(2)], &[0], NodeQuantity::Disp);

@@ -5,7 +5,8 @@ use seisfe_validation::{registry, run_entry, RunOptions};
 
 #[test]
 fn quick_entries_pass_their_checks() {
-    let out = std::env::temp_dir().join(format!("seisfe-validation-quick-{}", std::process::id()));
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("seisfe-validation-quick-{}", std::process::id()));
     let opts = RunOptions { quick: true };
     let mut failures = Vec::new();
     for entry in registry().iter().filter(|e| e.quick_in_tests) {
