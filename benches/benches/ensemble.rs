@@ -1,5 +1,6 @@
 //! Rigid-block ensembles (seisfe-gpu): systems x steps per second under a recorded motion
-//! (Kobe 1995, Takatori 090, dt = 0.01 s, from t = 3 s on) at N = 1e3 .. 1e6, on the Cpu
+//! (Kobe 1995, Takatori 090, dt = 0.01 s, from t = 3 s on; two windows, the same for every
+//! N: 10 s and the strongest 2 s) at N = 1e3 .. 1e6, on the Cpu
 //! backend with 1 and 2 threads, on wgpu (whatever adapter `Wgpu::new` opens: llvmpipe
 //! where there is no GPU; skipped without one), and, in the same run, the serial adaptive
 //! event-driven solver of the rocking crate on the first systems of the same ensemble
@@ -17,11 +18,21 @@ use seisfe::rocking::RockingOptions;
 use seisfe_gpu::{BlockSpec, Cpu, Ensemble, EnsembleBackend, EnsembleOptions, MotionSet, Wgpu};
 use std::time::Duration;
 
-/// Motion steps per run: 10 s of the record (its strong part) for N <= 1e4, shorter
-/// windows above (2 s, 0.2 s) so that one run stays at 2e7 block-steps at most.
-fn steps(n: usize) -> usize {
-    (20_000_000 / n).clamp(20, 1000)
-}
+/// The two windows every N integrates, so that N is the only variable of a group: the
+/// record's first 10 s from t = 3 s (strong shaking, then the coda, in which about half of
+/// the blocks overturn and stop costing anything), and its strongest 2 s alone (no block
+/// has overturned yet and about 9 impacts per block happen: the event-heavy case).
+const WINDOWS: [(&str, usize); 2] = [
+    ("rigid_block_kobe_tak090", 1000),
+    ("rigid_block_kobe_tak090_strong", 200),
+];
+
+/// Block counts of the groups.
+const SIZES: [usize; 4] = [1_000, 10_000, 100_000, 1_000_000];
+
+/// wgpu on a software adapter runs at a few million block-steps per second: it is timed
+/// only up to this many block-steps per run.
+const WGPU_MAX_BLOCK_STEPS: usize = 20_000_000;
 
 /// Systems of the serial adaptive reference (its time scales linearly with N).
 const SERIAL: usize = 20;
@@ -62,71 +73,88 @@ fn bench(c: &mut Criterion) {
         }
         Err(e) => eprintln!("no GPU adapter, wgpu skipped: {e}"),
     }
-    let mut group = c.benchmark_group("rigid_block_kobe_tak090");
-    group
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2));
-    for n in [1_000usize, 10_000, 100_000, 1_000_000] {
-        let options = EnsembleOptions {
-            t_end: Some(steps(n) as f64 * motions.dt()),
-            ..Default::default()
-        };
-        let e = Ensemble::new(&blocks(n), motions.clone(), options).expect("valid ensemble");
-        let r = Cpu::new().run(&e).expect("run");
-        let over = r.overturned.iter().filter(|&&o| o).count();
-        let rest = r.final_at_rest.iter().filter(|&&o| o).count();
-        let impacts: u64 = r.impacts.iter().map(|&i| u64::from(i)).sum();
-        eprintln!(
-            "N = {n}: {} steps, {over} overturned, {rest} at rest at the end, {:.2} impacts per block",
-            e.n_steps(),
-            impacts as f64 / n as f64
-        );
-        group.throughput(Throughput::Elements((n * e.n_steps()) as u64));
-        for (name, backend) in &backends {
-            group.bench_with_input(BenchmarkId::new(name.as_str(), n), &e, |b, e| {
-                b.iter(|| backend.run(e).expect("run"))
-            });
-        }
-        // the fixed cost of a run (chunk set-up, result arrays, thread pool): the same
-        // ensemble over one motion step, in blocks per second; the figures above include it
-        let one_step = EnsembleOptions {
-            t_end: Some(motions.dt()),
-            ..Default::default()
-        };
-        let e1 = Ensemble::new(&blocks(n), motions.clone(), one_step).expect("valid ensemble");
-        group.throughput(Throughput::Elements(n as u64));
-        group.bench_with_input(BenchmarkId::new("cpu-2t-one-step", n), &e1, |b, e| {
-            b.iter(|| backends[1].1.run(e).expect("run"))
-        });
-        // the serial adaptive solver on the first SERIAL systems of the same ensemble
-        let t_end = e.n_steps() as f64 * motions.dt();
-        let gm = motions.ground_motion(0).expect("motion");
-        let opts = {
-            let mut o = RockingOptions::new(t_end).with_record_breakpoints(&gm);
-            o.output_dt = motions.dt();
-            o
-        };
-        let serial: Vec<RigidBlock> = blocks(n)
-            .iter()
-            .step_by(n / SERIAL)
-            .map(|b| {
-                let size = 3.0 * seisfe::motions::G / (4.0 * b.p * b.p);
-                RigidBlock::from_size_slenderness(size, b.alpha)
-                    .and_then(|k| k.with_restitution(b.restitution))
-                    .expect("block")
-            })
-            .collect();
-        group.throughput(Throughput::Elements((serial.len() * e.n_steps()) as u64));
-        group.bench_with_input(BenchmarkId::new("adaptive-serial", n), &serial, |b, s| {
-            b.iter(|| {
-                for block in s {
-                    rock(block, &gm, &BlockState::at_rest(0.0), &opts).expect("rock");
+    for (group_name, steps) in WINDOWS {
+        let mut group = c.benchmark_group(group_name);
+        group
+            .sample_size(10)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(2));
+        for n in SIZES {
+            let options = EnsembleOptions {
+                t_end: Some(steps as f64 * motions.dt()),
+                ..Default::default()
+            };
+            let e = Ensemble::new(&blocks(n), motions.clone(), options).expect("valid ensemble");
+            let r = Cpu::new().run(&e).expect("run");
+            let over = r.overturned.iter().filter(|&&o| o).count();
+            let rest = r.final_at_rest.iter().filter(|&&o| o).count();
+            let impacts: u64 = r.impacts.iter().map(|&i| u64::from(i)).sum();
+            eprintln!(
+                "{group_name}, N = {n}: {} steps, {over} overturned, {rest} at rest at the end, {:.2} impacts per block",
+                e.n_steps(),
+                impacts as f64 / n as f64
+            );
+            group.throughput(Throughput::Elements((n * e.n_steps()) as u64));
+            for (name, backend) in &backends {
+                if name == "wgpu" && n * e.n_steps() > WGPU_MAX_BLOCK_STEPS {
+                    continue;
                 }
-            })
-        });
+                group.bench_with_input(BenchmarkId::new(name.as_str(), n), &e, |b, e| {
+                    b.iter(|| backend.run(e).expect("run"))
+                });
+            }
+            if steps == WINDOWS[0].1 {
+                fixed_cost_and_serial(&mut group, &motions, n, e.n_steps(), backends[1].1.as_ref());
+            }
+        }
+        group.finish();
     }
-    group.finish();
+}
+
+/// The fixed cost of a run (chunk set-up, result arrays, thread pool), which the figures
+/// of the groups include: the same ensemble over one motion step, in blocks per second;
+/// and the serial adaptive solver on `SERIAL` systems of the same ensemble over `steps`.
+fn fixed_cost_and_serial(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    motions: &MotionSet,
+    n: usize,
+    steps: usize,
+    cpu_2t: &dyn EnsembleBackend,
+) {
+    let one_step = EnsembleOptions {
+        t_end: Some(motions.dt()),
+        ..Default::default()
+    };
+    let e1 = Ensemble::new(&blocks(n), motions.clone(), one_step).expect("valid ensemble");
+    group.throughput(Throughput::Elements(n as u64));
+    group.bench_with_input(BenchmarkId::new("cpu-2t-one-step", n), &e1, |b, e| {
+        b.iter(|| cpu_2t.run(e).expect("run"))
+    });
+    let t_end = steps as f64 * motions.dt();
+    let gm = motions.ground_motion(0).expect("motion");
+    let opts = {
+        let mut o = RockingOptions::new(t_end).with_record_breakpoints(&gm);
+        o.output_dt = motions.dt();
+        o
+    };
+    let serial: Vec<RigidBlock> = blocks(n)
+        .iter()
+        .step_by(n / SERIAL)
+        .map(|b| {
+            let size = 3.0 * seisfe::motions::G / (4.0 * b.p * b.p);
+            RigidBlock::from_size_slenderness(size, b.alpha)
+                .and_then(|k| k.with_restitution(b.restitution))
+                .expect("block")
+        })
+        .collect();
+    group.throughput(Throughput::Elements((serial.len() * steps) as u64));
+    group.bench_with_input(BenchmarkId::new("adaptive-serial", n), &serial, |b, s| {
+        b.iter(|| {
+            for block in s {
+                rock(block, &gm, &BlockState::at_rest(0.0), &opts).expect("rock");
+            }
+        })
+    });
 }
 
 criterion_group!(benches, bench);

@@ -156,6 +156,12 @@ impl Piece<'_> {
 
     /// Offset `s` in the bracket `[sl, sr]` (states `yl`, `yr` there) where θ = `c`, by
     /// Newton on re-integration from `(tau, y0)` from the linear guess, and the state there.
+    ///
+    /// `newton` iterations at most: an iteration that leaves `s` bit for bit where it was
+    /// has reached a fixed point (every later one would integrate the same step and make
+    /// the same update), so the loop stops there and returns the state it just integrated.
+    /// The result is that of all `newton` iterations and a final integration, exactly, at
+    /// two to three of their five RK4 steps for a converged impact.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn locate(
@@ -172,10 +178,14 @@ impl Piece<'_> {
         let mut s = sl + (sr - sl) * ((c - yl.th) / (yr.th - yl.th));
         for _ in 0..newton {
             let y = self.rk4(y0, tau, s);
+            let before = s;
             if y.om != 0.0 {
                 s -= (y.th - c) / y.om;
             }
             s = s.clamp(sl, sr);
+            if s.to_bits() == before.to_bits() {
+                return (s, y);
+            }
         }
         (s, self.rk4(y0, tau, s))
     }
