@@ -128,6 +128,8 @@ pub struct Session {
     pub checkpoint: Option<crate::checkpoint::Checkpointing>,
     /// The materials and sections each element and section was built from.
     pub provenance: Provenance,
+    /// `nodeReaction` returns the reactions with inertia and damping (`reactions -dynamic`).
+    pub reactions_dynamic: bool,
     notes: BTreeSet<String>,
 }
 
@@ -154,6 +156,7 @@ impl Session {
             stats: RunStats::default(),
             checkpoint: None,
             provenance: Provenance::default(),
+            reactions_dynamic: false,
             notes: BTreeSet::new(),
         }
     }

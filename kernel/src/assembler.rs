@@ -89,6 +89,10 @@ pub struct Assembler {
     a: Vec<f64>,
     u_committed: Vec<f64>,
     node_force: Vec<f64>,
+    /// Scratch: the static node forces of the reactions at a commit.
+    static_force: Vec<f64>,
+    /// Whether the last residual was a dynamic one (with the ground-motion loads).
+    dynamic_residual: bool,
     /// The modal damping's modes in equation space, with the domain's modal-damping
     /// generation they were projected for (projected once, not at every assembly).
     modal_modes: Option<(u64, Vec<EquationMode>)>,
@@ -215,6 +219,8 @@ impl Assembler {
             a: vec![0.0; ndofs],
             u_committed: domain.displacements().to_vec(),
             node_force: vec![0.0; ndofs],
+            static_force: vec![0.0; ndofs],
+            dynamic_residual: false,
             modal_modes: None,
             product_in: vec![0.0; ndofs],
             product_out: vec![0.0; ndofs],
@@ -407,21 +413,8 @@ impl Assembler {
     pub fn residual(&mut self, domain: &Domain, ctx: EvalContext, residual: &mut [f64]) {
         let nf = &mut self.node_force;
         nf.iter_mut().for_each(|x| *x = 0.0);
-        // applied nodal loads
-        for p in &domain.patterns {
-            if let LoadPattern::Plain { loads, .. } = p {
-                let lambda = p.plain_factor(ctx.time);
-                if lambda == 0.0 {
-                    continue;
-                }
-                for l in loads {
-                    let off = domain.dof_offset(l.node);
-                    for (d, &val) in l.values.iter().enumerate() {
-                        nf[off + d] += lambda * val;
-                    }
-                }
-            }
-        }
+        add_applied_loads(domain, ctx.time, nf);
+        self.dynamic_residual = ctx.dynamic;
         if ctx.dynamic {
             let alpha_m = domain.rayleigh.map_or(0.0, |r| r.alpha_m);
             for (i, &m) in self.nodal_mass.iter().enumerate() {
@@ -432,34 +425,13 @@ impl Assembler {
             if let Some(md) = &domain.modal_damping {
                 md.subtract_force(&self.v, nf);
             }
-            for p in &domain.patterns {
-                if let LoadPattern::UniformExcitation { dir, accel, .. } = p {
-                    let ag = accel.factor(ctx.time);
-                    if ag == 0.0 {
-                        continue;
-                    }
-                    for (i, &m) in self.nodal_mass.iter().enumerate() {
-                        if m != 0.0 && self.dofs.dof_node[i].1 == *dir {
-                            nf[i] -= m * ag;
-                        }
-                    }
-                    for w in &mut self.work {
-                        if let Some(mass) = &w.mass {
-                            let ndf = w.ndf;
-                            for (k, x) in w.iota_force.iter_mut().enumerate() {
-                                *x = if k % ndf == *dir { ag } else { 0.0 };
-                            }
-                            for (k, &d) in w.dofs.iter().enumerate() {
-                                let mut s = 0.0;
-                                for j in 0..w.dofs.len() {
-                                    s += mass[(k, j)] * w.iota_force[j];
-                                }
-                                nf[d] -= s;
-                            }
-                        }
-                    }
-                }
-            }
+            add_ground_loads(
+                domain,
+                ctx.time,
+                (&self.nodal_mass, &self.dofs),
+                &mut self.work,
+                nf,
+            );
         }
         for w in &self.work {
             for (k, &d) in w.dofs.iter().enumerate() {
@@ -468,6 +440,36 @@ impl Assembler {
         }
         residual.iter_mut().for_each(|x| *x = 0.0);
         self.dofs.project(nf, residual);
+    }
+
+    /// The reactions of the last evaluation into the domain, both as OpenSees computes
+    /// them: `reaction` (`calculateNodalReactions(0)`: the elements' resisting forces minus
+    /// the applied and ground-motion loads, no inertia of the relative motion, no damping)
+    /// and `reaction_dynamic` (`calculateNodalReactions(1)`: minus the whole unbalance).
+    fn store_reactions(&mut self, domain: &mut Domain, time: f64) {
+        let nf = &mut self.static_force;
+        nf.iter_mut().for_each(|x| *x = 0.0);
+        add_applied_loads(domain, time, nf);
+        if self.dynamic_residual {
+            add_ground_loads(
+                domain,
+                time,
+                (&self.nodal_mass, &self.dofs),
+                &mut self.work,
+                nf,
+            );
+        }
+        for (e, w) in domain.elements.iter().zip(&self.work) {
+            for (k, &d) in w.dofs.iter().enumerate() {
+                nf[d] -= e.resisting_force()[k];
+            }
+        }
+        for (r, &f) in domain.reaction.iter_mut().zip(nf.iter()) {
+            *r = -f;
+        }
+        for (r, &f) in domain.reaction_dynamic.iter_mut().zip(&self.node_force) {
+            *r = -f;
+        }
     }
 
     /// Assembles `K* = cK K + cC C + cM M` into `values` (pattern order). Element tangents
@@ -606,7 +608,7 @@ impl Assembler {
     }
 
     /// Commits every element, copies the trial node state into the domain and computes the
-    /// reactions (element forces + inertia - applied loads at constrained DOFs).
+    /// reactions ([`Domain::node_reaction`], [`Domain::node_reaction_dynamic`]).
     pub fn commit(&mut self, domain: &mut Domain, time: f64) -> Result<(), AnalysisError> {
         let keep_committed = domain.rayleigh.is_some_and(|r| r.beta_k_comm != 0.0);
         for (k, (e, w)) in domain.elements.iter_mut().zip(&mut self.work).enumerate() {
@@ -624,9 +626,7 @@ impl Assembler {
         domain.disp.copy_from_slice(&self.u);
         domain.vel.copy_from_slice(&self.v);
         domain.accel.copy_from_slice(&self.a);
-        for (r, &f) in domain.reaction.iter_mut().zip(&self.node_force) {
-            *r = -f;
-        }
+        self.store_reactions(domain, time);
         self.u_committed.copy_from_slice(&self.u);
         domain.time = time;
         Ok(())
@@ -677,6 +677,63 @@ impl Assembler {
             .filter(|&i| diag[i] <= 0.0)
             .map(|i| self.dofs.eq_owner[i])
             .collect()
+    }
+}
+
+/// The applied nodal loads of the plain patterns at `time`, added to `nf` (node DOFs).
+fn add_applied_loads(domain: &Domain, time: f64, nf: &mut [f64]) {
+    for p in &domain.patterns {
+        if let LoadPattern::Plain { loads, .. } = p {
+            let lambda = p.plain_factor(time);
+            if lambda == 0.0 {
+                continue;
+            }
+            for l in loads {
+                let off = domain.dof_offset(l.node);
+                for (d, &val) in l.values.iter().enumerate() {
+                    nf[off + d] += lambda * val;
+                }
+            }
+        }
+    }
+}
+
+/// The loads of the uniform excitations at `time`, `-M ι ü_g` of the nodal and the element
+/// masses, added to `nf` (node DOFs).
+fn add_ground_loads(
+    domain: &Domain,
+    time: f64,
+    (nodal_mass, dofs): (&[f64], &DofMap),
+    work: &mut [ElementWork],
+    nf: &mut [f64],
+) {
+    for p in &domain.patterns {
+        if let LoadPattern::UniformExcitation { dir, accel, .. } = p {
+            let ag = accel.factor(time);
+            if ag == 0.0 {
+                continue;
+            }
+            for (i, &m) in nodal_mass.iter().enumerate() {
+                if m != 0.0 && dofs.dof_node[i].1 == *dir {
+                    nf[i] -= m * ag;
+                }
+            }
+            for w in work.iter_mut() {
+                if let Some(mass) = &w.mass {
+                    let ndf = w.ndf;
+                    for (k, x) in w.iota_force.iter_mut().enumerate() {
+                        *x = if k % ndf == *dir { ag } else { 0.0 };
+                    }
+                    for (k, &d) in w.dofs.iter().enumerate() {
+                        let mut s = 0.0;
+                        for j in 0..w.dofs.len() {
+                            s += mass[(k, j)] * w.iota_force[j];
+                        }
+                        nf[d] -= s;
+                    }
+                }
+            }
+        }
     }
 }
 

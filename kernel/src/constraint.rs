@@ -80,7 +80,8 @@ pub enum MpConstraint {
     },
     /// `rigidLink beam|bar retained constrained` (small-displacement rigid body kinematics).
     RigidLink {
-        /// `beam` (translations and rotations) or `bar` (translations only).
+        /// `beam` (rigid-body motion: translations coupled to the rotation, and the
+        /// rotations) or `bar` (the translations equal, as OpenSees's `RigidRod`).
         beam: bool,
         /// Retained node.
         retained: NodeIdx,
@@ -170,8 +171,11 @@ impl MpConstraint {
                     }
                 }
                 let rotations = n == 3 && dim == 2 || n == 6;
+                // a bar ties the translations only, one to one (OpenSees's RigidRod: the
+                // rotations stay free and do not move the constrained node); a beam is the
+                // rigid-body motion of the offset
                 for i in 0..dim {
-                    let terms = if !rotations {
+                    let terms = if !rotations || !*beam {
                         vec![(*retained, i, 1.0)]
                     } else if dim == 2 {
                         // u = u_m - dy theta, v = v_m + dx theta

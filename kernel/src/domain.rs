@@ -39,6 +39,8 @@ pub struct Domain {
     pub(crate) vel: Vec<f64>,
     pub(crate) accel: Vec<f64>,
     pub(crate) reaction: Vec<f64>,
+    /// Reactions with the inertia and damping forces (OpenSees `reactions -dynamic`).
+    pub(crate) reaction_dynamic: Vec<f64>,
     version: u64,
 }
 
@@ -93,6 +95,7 @@ impl Domain {
             vel: Vec::new(),
             accel: Vec::new(),
             reaction: Vec::new(),
+            reaction_dynamic: Vec::new(),
             version: 0,
         })
     }
@@ -166,6 +169,7 @@ impl Domain {
             &mut self.vel,
             &mut self.accel,
             &mut self.reaction,
+            &mut self.reaction_dynamic,
         ] {
             v.resize(end, 0.0);
         }
@@ -668,10 +672,18 @@ impl Domain {
     pub fn node_accel_total(&self, tag: NodeTag, dof: usize) -> Result<f64, ModelError> {
         Ok(self.node_accel(tag, dof)? + self.ground_accel(dof))
     }
-    /// Reaction (force the supports and constraints exert, with OpenSees's sign: element
-    /// resisting force plus inertia minus applied load) at the last committed state.
+    /// Reaction at the last committed state as OpenSees's `recorder Node ... reaction` and
+    /// `reactions` compute it (`Domain::calculateNodalReactions(0)`): the elements' resisting
+    /// forces minus the applied loads and the loads of the ground motions (`-M ι ü_g`),
+    /// without the inertia of the relative motion and without damping forces.
     pub fn node_reaction(&self, tag: NodeTag, dof: usize) -> Result<f64, ModelError> {
         self.node_value(&self.reaction, tag, dof)
+    }
+    /// Reaction including the inertia of the relative motion and the damping forces
+    /// (Rayleigh, modal): OpenSees's `reactions -dynamic` and `recorder Node ...
+    /// reactionIncInertia` (`calculateNodalReactions(1)`), i.e. what the supports carry.
+    pub fn node_reaction_dynamic(&self, tag: NodeTag, dof: usize) -> Result<f64, ModelError> {
+        self.node_value(&self.reaction_dynamic, tag, dof)
     }
 
     fn set_node_value(
@@ -751,6 +763,7 @@ impl Domain {
             &mut self.vel,
             &mut self.accel,
             &mut self.reaction,
+            &mut self.reaction_dynamic,
         ] {
             v.iter_mut().for_each(|x| *x = 0.0);
         }

@@ -14,8 +14,9 @@ use serde::{Deserialize, Serialize};
 pub struct DomainState {
     /// Committed time.
     pub time: f64,
-    /// Committed displacements, velocities, accelerations and reactions (all node DOFs).
-    pub response: [Vec<f64>; 4],
+    /// Committed displacements, velocities, accelerations, reactions and reactions with
+    /// inertia and damping (all node DOFs).
+    pub response: [Vec<f64>; 5],
     /// Rayleigh damping.
     pub rayleigh: Option<Rayleigh>,
     /// Modal damping and how many times it was set (a reused factorization depends on it).
@@ -86,6 +87,7 @@ impl Domain {
                 self.vel.clone(),
                 self.accel.clone(),
                 self.reaction.clone(),
+                self.reaction_dynamic.clone(),
             ],
             rayleigh: self.rayleigh,
             modal_damping: (self.modal_damping.clone(), self.modal_generation),
@@ -137,11 +139,12 @@ impl Domain {
                 *constant = factor;
             }
         }
-        let [d, v, a, r] = &s.response;
+        let [d, v, a, r, rd] = &s.response;
         self.disp.clone_from(d);
         self.vel.clone_from(v);
         self.accel.clone_from(a);
         self.reaction.clone_from(r);
+        self.reaction_dynamic.clone_from(rd);
         self.time = s.time;
         self.rayleigh = s.rayleigh;
         let (modal, generation) = &s.modal_damping;

@@ -36,7 +36,7 @@ use thiserror::Error;
 /// The first bytes of every snapshot file.
 pub const MAGIC: [u8; 8] = *b"SEISFECK";
 /// Version of the layout of snapshot files; a file of another version is refused.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 /// The seisfe version that writes snapshots (a file of another version is refused: the
 /// history variables of a component may change between versions).
 pub const SEISFE_VERSION: &str = env!("CARGO_PKG_VERSION");

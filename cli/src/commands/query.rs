@@ -20,6 +20,7 @@ pub fn node_value_cmd(s: &mut Session, a: &mut Args, name: &str) -> Result<Reply
         "nodeDisp" => NodeResponse::Disp,
         "nodeVel" => NodeResponse::Vel,
         "nodeAccel" => NodeResponse::Accel,
+        _ if s.reactions_dynamic => NodeResponse::ReactionIncInertia,
         _ => NodeResponse::Reaction,
     };
     let node = NodeTag(a.tag("nodeTag")?);
@@ -83,9 +84,8 @@ pub fn ele_response(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     };
     let (query, pick) = match w.as_slice() {
         ["force" | "forces" | "globalForce" | "globalForces"] => (Response::GlobalForce, None),
-        ["localForce" | "localForces" | "basicForce" | "basicForces"] => {
-            (Response::LocalForce, None)
-        }
+        ["localForce" | "localForces"] => (Response::LocalForce, None),
+        ["basicForce" | "basicForces"] => (Response::Named("basicForce".into()), None),
         ["deformation" | "deformations" | "basicDeformation"] => (Response::Deformation, None),
         ["material", k, rest @ ..] => {
             let pick = match rest.first() {
@@ -117,15 +117,27 @@ pub fn ele_response(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     Ok(Reply::Value(join(&values)))
 }
 
-/// `reactions <-dynamic|-rayleigh>`: seisfe keeps reactions current after every committed
-/// step, so this only checks that a model exists.
+/// `reactions <-dynamic>`: seisfe keeps both kinds of reactions current after every
+/// committed step ([`seisfe::kernel::Domain::node_reaction`]); this picks the one
+/// `nodeReaction` returns until the next `reactions`: without inertia and damping, as
+/// OpenSees's `reactions`, or with them (`-dynamic`). `-rayleigh` (the Rayleigh damping
+/// forces alone) is refused.
 pub fn reactions(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
+    let mut dynamic = false;
     while let Some(w) = a.opt_word() {
-        if w != "-dynamic" && w != "-rayleigh" {
-            return Err(a.unknown_option(&w));
+        match w.as_str() {
+            "-dynamic" => dynamic = true,
+            "-rayleigh" => {
+                return Err(a.error(
+                    "option '-rayleigh' (the Rayleigh damping forces alone) is not supported; \
+                     use -dynamic for the reactions with inertia and damping",
+                ))
+            }
+            other => return Err(a.unknown_option(other)),
         }
     }
     s.domain("reactions")?;
+    s.reactions_dynamic = dynamic;
     Ok(Reply::empty())
 }
 

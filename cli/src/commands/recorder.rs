@@ -20,8 +20,10 @@ pub enum NodeResponse {
     Vel,
     /// `accel` (relative; total with `-timeSeries`).
     Accel,
-    /// `reaction`.
+    /// `reaction`: without inertia and damping forces, as OpenSees.
     Reaction,
+    /// `reactionIncInertia`: with the inertia and damping forces.
+    ReactionIncInertia,
 }
 
 /// Reads one node value.
@@ -36,6 +38,7 @@ pub fn node_value(
         NodeResponse::Vel => d.node_vel(node, dof),
         NodeResponse::Accel => d.node_accel(node, dof),
         NodeResponse::Reaction => d.node_reaction(node, dof),
+        NodeResponse::ReactionIncInertia => d.node_reaction_dynamic(node, dof),
     }
 }
 
@@ -377,9 +380,9 @@ fn response_of(words: &[String], a: &Args) -> Result<(Response, Option<usize>), 
     };
     Ok(match w.as_slice() {
         ["force" | "forces" | "globalForce" | "globalForces"] => (Response::GlobalForce, None),
-        ["localForce" | "localForces" | "basicForce" | "basicForces"] => {
-            (Response::LocalForce, None)
-        }
+        ["localForce" | "localForces"] => (Response::LocalForce, None),
+        // the basic forces (N, Mi, Mj in 2D), not the local end forces, as OpenSees
+        ["basicForce" | "basicForces"] => (Response::Named("basicForce".into()), None),
         ["deformation" | "deformations" | "basicDeformation" | "basicDeformations"] => {
             (Response::Deformation, None)
         }
@@ -491,8 +494,13 @@ pub fn recorder(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
                 Some("vel") => NodeResponse::Vel,
                 Some("accel") => NodeResponse::Accel,
                 Some("reaction") => NodeResponse::Reaction,
+                Some("reactionIncInertia") => NodeResponse::ReactionIncInertia,
                 Some(other) => return Err(a.error(format!("unknown response '{other}'"))),
-                None => return Err(a.error("missing the response (disp, vel, accel, reaction)")),
+                None => {
+                    return Err(a.error(
+                        "missing the response (disp, vel, accel, reaction, reactionIncInertia)",
+                    ))
+                }
             };
             if response.len() > 1 {
                 return Err(a.error(format!("unexpected argument '{}'", response[1])));

@@ -200,7 +200,7 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "recorder",
-        usage: "`Node`, `EnvelopeNode`, `Drift`, `Element` with `-file -time -precision -node -nodeRange -dof -ele -eleRange -iNode -jNode -perpDirn -timeSeries` (adds the series: total accel), responses `disp vel accel reaction`, `force/globalForce localForce/basicForce deformation material k <stress/strain/tangent> section k force/deformation section k fiber y z <stress/strain>`. OpenSees text format: one line per committed step, space-separated, flushed every line; envelopes (min, max, max abs lines) written at the end",
+        usage: "`Node`, `EnvelopeNode`, `Drift`, `Element` with `-file -time -precision -node -nodeRange -dof -ele -eleRange -iNode -jNode -perpDirn -timeSeries` (adds the series: total accel), responses `disp vel accel reaction reactionIncInertia`, `force/globalForce localForce/basicForce deformation material k <stress/strain/tangent> section k force/deformation section k fiber y z <stress/strain>`. OpenSees text format: one line per committed step, space-separated, flushed every line; envelopes (min, max, max abs lines) written at the end",
         not_yet: "`-xml -binary -tcp -dT -region -fileCSV`, `EnvelopeNode -time`, other recorders",
         block: false,
         run: recorder::recorder,
@@ -371,8 +371,8 @@ pub static COMMANDS: CommandTable<Session, Reply> = CommandTable::new(&[
     },
     Command {
         name: "reactions",
-        usage: "`<-dynamic> <-rayleigh>` (reactions are kept current after every committed step)",
-        not_yet: "",
+        usage: "`<-dynamic>`: which reactions `nodeReaction` returns, without inertia and damping (OpenSees's default) or with them (both are kept current after every committed step)",
+        not_yet: "`-rayleigh` (the Rayleigh damping forces alone)",
         block: false,
         run: query::reactions,
     },

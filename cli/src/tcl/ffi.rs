@@ -69,6 +69,8 @@ extern "C" {
     pub fn Tcl_NewStringObj(bytes: *const c_char, length: c_int) -> *mut TclObj;
     /// `Tcl_Obj *Tcl_NewWideIntObj(Tcl_WideInt wideValue)` (reference count 0).
     pub fn Tcl_NewWideIntObj(value: i64) -> *mut TclObj;
+    /// `Tcl_Obj *Tcl_NewDoubleObj(double doubleValue)` (reference count 0).
+    pub fn Tcl_NewDoubleObj(value: f64) -> *mut TclObj;
     /// `Tcl_Obj *Tcl_NewListObj(int objc, Tcl_Obj *const objv[])` (reference count 0; takes
     /// a reference to every element).
     pub fn Tcl_NewListObj(objc: c_int, objv: *const *mut TclObj) -> *mut TclObj;

@@ -44,13 +44,28 @@ fn new_string_obj(s: &str) -> Result<*mut ffi::TclObj, String> {
 
 /// A command's result: a Tcl integer when `value` is one as Tcl writes it (`0`, `-3`: an
 /// `analyze` status, a count), so that the script's `if {$ok != 0}` need not parse it; its
-/// text is the same. Any other value is a string.
+/// text is the same. A single finite number in Rust's shortest round-trip form (`0.25`,
+/// `0.000053402490681533384`: a `nodeDisp`, `getTime`) is a Tcl double of exactly that
+/// value, as OpenSees returns it, so that Tcl writes it as OpenSees's scripts see it
+/// (`5.3402490681533384e-5`). Any other value is a string.
 fn new_value_obj(value: &str) -> Result<*mut ffi::TclObj, String> {
-    match canonical_integer(value) {
+    if let Some(v) = canonical_integer(value) {
         // SAFETY: creating an object has no precondition.
-        Some(v) => Ok(unsafe { ffi::Tcl_NewWideIntObj(v) }),
+        return Ok(unsafe { ffi::Tcl_NewWideIntObj(v) });
+    }
+    match shortest_double(value) {
+        // SAFETY: creating an object has no precondition.
+        Some(v) => Ok(unsafe { ffi::Tcl_NewDoubleObj(v) }),
         None => new_string_obj(value),
     }
+}
+
+/// `text` as a finite double when it is the shortest round-trip form Rust writes for it
+/// (so the conversion loses nothing, not even the text's meaning: `1e3`, `inf` or ` 1`
+/// stay strings).
+fn shortest_double(text: &str) -> Option<f64> {
+    let v: f64 = text.parse().ok()?;
+    (v.is_finite() && v.to_string() == text).then_some(v)
 }
 
 /// `text` as an integer when it is written as Tcl writes one: `0`, or an optional `-` and
@@ -301,6 +316,39 @@ mod tests {
             assert_eq!(interp.eval(&format!("status {text}")).unwrap(), text);
         }
         assert_eq!(interp.eval("expr {[status -3] + 1}").unwrap(), "-2");
+    }
+
+    #[test]
+    fn single_numbers_become_tcl_doubles_written_as_tcl_writes_them() {
+        let interp = Interp::new().unwrap();
+        interp
+            .create_command("value", |w| Ok(TclResult::Value(w.join(" "))))
+            .unwrap();
+        // Tcl's own rendering of the same doubles (what OpenSees's results print as)
+        for (text, tcl) in [
+            ("0.000053402490681533384", "5.3402490681533384e-5"),
+            ("0.25", "0.25"),
+            ("-1.0000000000000007", "-1.0000000000000007"),
+            ("1000000000000000000000", "1e+21"),
+        ] {
+            assert_eq!(
+                interp.eval(&format!("value {text}")).unwrap(),
+                tcl,
+                "{text}"
+            );
+            assert_eq!(
+                interp.eval(&format!("expr {{double({text})}}")).unwrap(),
+                tcl
+            );
+        }
+        // not Rust's shortest form of a finite number: the text as it is
+        for text in ["0.10", "1e3", "inf", "NaN", "1 2"] {
+            assert_eq!(
+                interp.eval(&format!("value {text}")).unwrap(),
+                text,
+                "{text}"
+            );
+        }
     }
 
     #[test]
