@@ -9,7 +9,10 @@ use seisfe_kernel::{
 /// preconditioned residual `f_k = K^-1 R_k` is corrected by a least-squares combination of
 /// the previous increments `v_j` and their images `w_j = f_j - f_{j+1}`:
 /// `du = sum c_j v_j + (f_k - sum c_j w_j)` with `c = argmin |f_k - W c|`. The subspace is
-/// limited to `max_dim` vectors, after which the tangent is reformed.
+/// limited to `max_dim` vectors, after which the tangent is reformed. The subspace holds the
+/// corrections as the algorithm forms them (OpenSees's `X`), before the integrator adds its
+/// part (displacement control's load-factor term), and starts after a predictor that the
+/// integrator applies through the first increment.
 #[derive(Clone, Debug)]
 pub struct KrylovNewton {
     max_dim: usize,
@@ -131,7 +134,21 @@ impl Algorithm for KrylovNewton {
                     }
                 }
             }
+            // the subspace keeps the accelerated correction itself (OpenSees's `X`), before
+            // the integrator adds anything to it (displacement control: its load-factor part)
+            if dim < self.max_dim {
+                if self.v.len() <= dim {
+                    self.v.push(vec![0.0; n]);
+                    self.w.push(vec![0.0; n]);
+                }
+                self.v[dim].copy_from_slice(&self.du);
+            }
             sys.increment(&mut self.du)?;
+            // An integrator that applies its predictor through the first increment
+            // (displacement control: the whole imposed step, as its load-factor part) has
+            // not started the iteration yet: OpenSees applies that predictor before the
+            // algorithm runs, so the subspace starts with the next correction.
+            let predictor = k == 0 && dim < self.max_dim && self.du != self.v[dim];
             self.f_prev.copy_from_slice(&self.f);
             sys.residual(&mut self.r)?;
             k += 1;
@@ -151,12 +168,9 @@ impl Algorithm for KrylovNewton {
                 sys.form_tangent(false)?;
                 continue;
             }
-            if self.v.len() <= dim {
-                self.v.push(vec![0.0; n]);
-                self.w.push(vec![0.0; n]);
+            if !predictor {
+                dim += 1;
             }
-            self.v[dim].copy_from_slice(&self.du);
-            dim += 1;
         }
     }
 }
