@@ -16,6 +16,11 @@ pub trait NonlinearSystem {
     /// replace `delta` by the increment it actually applied (displacement control adds the
     /// load-factor part), so convergence tests see the true increment.
     fn increment(&mut self, delta: &mut [f64]) -> Result<(), AnalysisError>;
+    /// Whether the next [`NonlinearSystem::increment`] also applies the integrator's
+    /// predictor ([`crate::Integrator::predictor_in_next_correction`]).
+    fn predictor_in_next_increment(&self) -> bool {
+        false
+    }
     /// Target time of the step (for messages).
     fn time(&self) -> f64;
 }

@@ -324,6 +324,9 @@ impl NonlinearSystem for View<'_> {
         }
         self.integrator.correct(self.st, delta, &mut self.ops)
     }
+    fn predictor_in_next_increment(&self) -> bool {
+        self.integrator.predictor_in_next_correction()
+    }
     fn time(&self) -> f64 {
         self.st.time
     }

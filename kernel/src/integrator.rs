@@ -130,6 +130,13 @@ pub trait Integrator: Send {
     /// Turns the kernel's residual at the evaluation state into the right-hand side
     /// (default: unchanged).
     fn right_hand_side(&mut self, _st: &StepState, _residual: &mut [f64]) {}
+    /// Whether the next [`Integrator::correct`] also applies the step's predictor
+    /// (displacement control folds OpenSees's `newStep` predictor into its first
+    /// correction), so that an algorithm that builds on its corrections (Krylov, Broyden)
+    /// can start after it, as OpenSees's do.
+    fn predictor_in_next_correction(&self) -> bool {
+        false
+    }
     /// Corrector: applies the solved increment `delta` of the unknown; may overwrite `delta`
     /// with the increment actually applied.
     fn correct(

@@ -53,30 +53,32 @@ impl Broyden {
     /// the residual change, then modifies `du` by the updates of `s_1 .. s_nb`.
     fn update(&mut self, sys: &mut dyn NonlinearSystem, nb: usize) -> Result<(), AnalysisError> {
         const EPS: f64 = 1.0e-16;
-        let mut zn: Vec<f64> = self
-            .resid_new
-            .iter()
+        for ((x, a), b) in self
+            .solved
+            .iter_mut()
+            .zip(&self.resid_new)
             .zip(&self.resid_old)
-            .map(|(a, b)| a - b)
-            .collect();
-        sys.solve(&mut zn)?;
-        self.solved.copy_from_slice(&zn);
-        zn.iter_mut().for_each(|v| *v = -*v);
+        {
+            *x = a - b;
+        }
+        sys.solve(&mut self.solved)?;
+        let (earlier, rest) = self.z.split_at_mut(nb - 1);
+        let zn = slot(rest, 0, self.solved.len());
+        for (z, &x) in zn.iter_mut().zip(&self.solved) {
+            *z = -x;
+        }
         // OpenSees's 1-based loops over the pairs (s_i, z_i)
-        for i in 1..nb {
-            let (si, zi) = (&self.s[i - 1], &self.z[i - 1]);
+        for (si, zi) in self.s.iter().zip(earlier.iter()) {
             let p = -dot(si, zi);
             if p.abs() < EPS {
                 break;
             }
-            let c = (1.0 / p) * dot(si, &zn);
+            let c = (1.0 / p) * dot(si, zn);
             for ((v, &a), &b) in zn.iter_mut().zip(si).zip(zi) {
                 *v += (a + b) * c;
             }
         }
-        self.z[nb - 1] = zn;
-        for i in 1..=nb {
-            let (si, zi) = (&self.s[i - 1], &self.z[i - 1]);
+        for (si, zi) in self.s.iter().zip(&self.z).take(nb) {
             let p = -dot(si, zi);
             if p.abs() < EPS {
                 break;
@@ -88,6 +90,22 @@ impl Broyden {
         }
         Ok(())
     }
+
+    /// A cycle's Newton step: the tangent, the residual `R_0` and `x = K^-1 R_0` applied.
+    fn newton(&mut self, sys: &mut dyn NonlinearSystem) -> Result<(), AnalysisError> {
+        sys.form_tangent(false)?;
+        sys.residual(&mut self.r)?;
+        self.x.copy_from_slice(&self.r);
+        sys.solve(&mut self.x)?;
+        sys.increment(&mut self.x)
+    }
+}
+
+/// Entry `i` of a pool of `n`-vectors kept from step to step (grown on first use).
+fn slot(pool: &mut [Vec<f64>], i: usize, n: usize) -> &mut Vec<f64> {
+    let v = &mut pool[i];
+    v.resize(n, 0.0);
+    v
 }
 
 impl Default for Broyden {
@@ -116,30 +134,21 @@ impl Algorithm for Broyden {
         ] {
             v.resize(n, 0.0);
         }
-        // a cycle's Newton step: tangent, residual R_0, x = K^-1 R_0 applied
-        let newton =
-            |me: &mut Self, sys: &mut dyn NonlinearSystem| -> Result<bool, AnalysisError> {
-                sys.form_tangent(false)?;
-                sys.residual(&mut me.r)?;
-                me.x.copy_from_slice(&me.r);
-                sys.solve(&mut me.x)?;
-                me.du.copy_from_slice(&me.x);
-                sys.increment(&mut me.x)?;
-                // whether the integrator changed the increment (its predictor)
-                Ok(me.x != me.du)
-            };
         // the integrator's predictor, when it applies one through the first increment;
         // otherwise this was the first cycle's Newton step
-        let mut newton_done = !newton(self, sys)?;
+        let predictor = sys.predictor_in_next_increment();
+        self.newton(sys)?;
+        let mut newton_done = !predictor;
+        // the pools of s_1 .. s_{count+1} and z_1 .. z_count
+        self.s.resize_with(self.count + 1, Vec::new);
+        self.z.resize_with(self.count, Vec::new);
         let mut k = 0;
         loop {
             if !newton_done {
-                newton(self, sys)?;
+                self.newton(sys)?;
             }
             newton_done = false;
-            self.s.clear();
-            self.z.clear();
-            self.s.push(self.x.clone());
+            slot(&mut self.s, 0, n).copy_from_slice(&self.x);
             for (o, &b) in self.resid_old.iter_mut().zip(&self.r) {
                 *o = -b;
             }
@@ -150,11 +159,10 @@ impl Algorithm for Broyden {
                 }
                 self.du.copy_from_slice(&self.r);
                 sys.solve(&mut self.du)?;
-                self.z.push(Vec::new());
                 self.update(sys, nb)?;
                 // OpenSees keeps the step as the algorithm formed it, before the
                 // integrator adds its part
-                self.s.push(self.du.clone());
+                slot(&mut self.s, nb, n).copy_from_slice(&self.du);
                 sys.increment(&mut self.du)?;
                 std::mem::swap(&mut self.resid_old, &mut self.resid_new);
                 sys.residual(&mut self.r)?;
@@ -162,7 +170,7 @@ impl Algorithm for Broyden {
                 // OpenSees's test reads the solution vector: the applied increment where
                 // the integrator writes it back (displacement control), else still the
                 // update's last solve
-                let applied = self.s.last().is_some_and(|s| *s != self.du);
+                let applied = self.s[nb] != self.du;
                 let delta = if applied { &self.du } else { &self.solved };
                 match test.check(&self.r, delta) {
                     TestStatus::Converged => {

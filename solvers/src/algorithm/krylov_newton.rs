@@ -143,12 +143,12 @@ impl Algorithm for KrylovNewton {
                 }
                 self.v[dim].copy_from_slice(&self.du);
             }
+            // An integrator that applies its predictor through this increment (displacement
+            // control: the whole imposed step, as its load-factor part) has not started the
+            // iteration yet: OpenSees applies that predictor before the algorithm runs, so
+            // the subspace starts with the next correction.
+            let predictor = sys.predictor_in_next_increment();
             sys.increment(&mut self.du)?;
-            // An integrator that applies its predictor through the first increment
-            // (displacement control: the whole imposed step, as its load-factor part) has
-            // not started the iteration yet: OpenSees applies that predictor before the
-            // algorithm runs, so the subspace starts with the next correction.
-            let predictor = k == 0 && dim < self.max_dim && self.du != self.v[dim];
             self.f_prev.copy_from_slice(&self.f);
             sys.residual(&mut self.r)?;
             k += 1;

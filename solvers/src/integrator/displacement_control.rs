@@ -89,6 +89,9 @@ impl Integrator for DisplacementControl {
     fn coefficients(&self, _: &StepState) -> TangentCoefficients {
         TangentCoefficients::STATIC
     }
+    fn predictor_in_next_correction(&self) -> bool {
+        self.first
+    }
     fn correct(
         &mut self,
         st: &mut StepState,
