@@ -244,7 +244,7 @@ fn run(
 /// worth it ([`seisfe::kernel::Element::state_cost`]) are updated on all of them, the rest of
 /// each iteration on the one that runs the script.
 fn with_threads(threads: Option<u16>, job: impl FnOnce() -> ExitCode + Send) -> ExitCode {
-    let mut pool = rayon::ThreadPoolBuilder::new();
+    let mut pool = rayon::ThreadPoolBuilder::new().stack_size(crate::ensemble::case::STACK);
     if let Some(n) = threads {
         pool = pool.num_threads(usize::from(n));
     }

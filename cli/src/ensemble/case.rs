@@ -42,9 +42,9 @@ fn failed(plan: &Plan, case: &Case, status: Status, error: String) -> Row {
     }
 }
 
-/// Stack of the thread a case runs on: Tcl recursion and the kernel's solvers get the room
-/// the main thread has.
-pub(super) const STACK: usize = 32 << 20;
+/// Stack of a thread that runs a script (a case, or `seisfe run` on its pool): Tcl recursion
+/// and the kernel's solvers get the room the main thread has.
+pub(crate) const STACK: usize = 32 << 20;
 
 thread_local! {
     /// A one-thread pool per thread that runs cases: a study's parallelism is its cases (one

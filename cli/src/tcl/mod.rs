@@ -97,10 +97,7 @@ unsafe fn obj_string(obj: *mut ffi::TclObj) -> String {
     }
     // SAFETY: Tcl guarantees `bytes` points to `len` initialised bytes (see above).
     let slice = unsafe { std::slice::from_raw_parts(bytes.cast::<u8>(), len as usize) };
-    match std::str::from_utf8(slice) {
-        Ok(text) => text.to_owned(),
-        Err(_) => String::from_utf8_lossy(slice).into_owned(),
-    }
+    String::from_utf8_lossy(slice).into_owned()
 }
 
 /// Calls the boxed [`Command`] behind `client_data` with the command's words.
