@@ -2,7 +2,7 @@
 //! `eleResponse`, `reactions`, `remove`, `print`.
 
 use crate::args::Args;
-use crate::commands::recorder::{node_value, NodeResponse};
+use crate::commands::recorder::{node_value, response_of, NodeResponse};
 use crate::error::{CliError, Context};
 use crate::session::{Reply, Session};
 use seisfe::kernel::{EleTag, NodeTag, Response};
@@ -74,36 +74,7 @@ pub fn ele_response(s: &mut Session, a: &mut Args) -> Result<Reply, CliError> {
     while let Some(w) = a.opt_word() {
         words.push(w);
     }
-    let w: Vec<&str> = words.iter().map(String::as_str).collect();
-    let index = |x: &str| {
-        x.parse::<usize>()
-            .ok()
-            .filter(|&k| k >= 1)
-            .map(|k| k - 1)
-            .ok_or_else(|| a.error(format!("expected a 1-based number, got '{x}'")))
-    };
-    let (query, pick) = match w.as_slice() {
-        ["force" | "forces" | "globalForce" | "globalForces"] => (Response::GlobalForce, None),
-        ["localForce" | "localForces"] => (Response::LocalForce, None),
-        ["basicForce" | "basicForces"] => (Response::Named("basicForce".into()), None),
-        ["deformation" | "deformations" | "basicDeformation"] => (Response::Deformation, None),
-        ["material", k, rest @ ..] => {
-            let pick = match rest.first() {
-                None => None,
-                Some(&"stress") => Some(0),
-                Some(&"strain") => Some(1),
-                Some(&"tangent") => Some(2),
-                Some(other) => return Err(a.error(format!("unknown response '{other}'"))),
-            };
-            (Response::Material { index: index(k)? }, pick)
-        }
-        ["section", k, "force" | "forces"] => (Response::SectionForce { point: index(k)? }, None),
-        ["section", k, "deformation" | "deformations"] => {
-            (Response::SectionDeformation { point: index(k)? }, None)
-        }
-        [] => return Err(a.error("missing the response")),
-        _ => (Response::Named(words.join(" ")), None),
-    };
+    let (query, pick) = response_of(&words, a)?;
     let d = s.domain("eleResponse")?;
     let r = d
         .element(tag)

@@ -361,7 +361,12 @@ fn range(a: &mut Args) -> Result<Vec<u32>, CliError> {
     Ok((lo..=hi).collect())
 }
 
-fn response_of(words: &[String], a: &Args) -> Result<(Response, Option<usize>), CliError> {
+/// The element response that the words of `recorder Element ...` or `eleResponse` ask for,
+/// with the component picked out of a material or fiber response (stress, strain, tangent).
+pub(crate) fn response_of(
+    words: &[String],
+    a: &Args,
+) -> Result<(Response, Option<usize>), CliError> {
     let w: Vec<&str> = words.iter().map(String::as_str).collect();
     let index = |s: &str| -> Result<usize, CliError> {
         match s.parse::<usize>() {
